@@ -1,0 +1,1 @@
+"""vbp-asp: view-based planning on answer set programming."""

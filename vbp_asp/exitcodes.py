@@ -1,0 +1,41 @@
+"""Exit codes of the ``vbp-asp`` command line: a documented API.
+
+Layout follows Fast Downward's driver: 0-9 solved, 10-19 no plan (proven or
+not), 20-29 resource limits, 30-39 input errors, 40+ internal errors.
+
+=====  ==============================================================
+code   meaning
+=====  ==============================================================
+0      solved (``solved`` or ``solved-optimally``); ``validate``: plan valid
+1      ``validate``: the plan is not valid for the task
+10     ``unsolvable`` (proven, with the reason in the output)
+11     ``failed``: a later view found no plan under MODIFY's restriction
+20     ``timeout`` (time limit or horizon cap reached without a plan)
+30     input error: malformed or inconsistent PDDL / YAML, unreadable file,
+       bad option
+31     ``unsupported``: a PDDL feature outside the supported fragment
+40     ``error``: an internal error (a bug; please report it)
+=====  ==============================================================
+"""
+
+from __future__ import annotations
+
+SOLVED = 0
+PLAN_INVALID = 1
+UNSOLVABLE = 10
+FAILED = 11
+TIMEOUT = 20
+INPUT_ERROR = 30
+UNSUPPORTED = 31
+INTERNAL_ERROR = 40
+
+#: Exit code for each result status (see :class:`vbp_asp.plan.Status`).
+BY_STATUS: dict[str, int] = {
+    "solved-optimally": SOLVED,
+    "solved": SOLVED,
+    "unsolvable": UNSOLVABLE,
+    "failed": FAILED,
+    "timeout": TIMEOUT,
+    "unsupported": UNSUPPORTED,
+    "error": INTERNAL_ERROR,
+}

@@ -1,0 +1,233 @@
+"""The frozen, typed planning-task model every later stage works on.
+
+The PDDL parser (:mod:`vbp_asp.pddl`) produces a :class:`Task`; FILTER, MODIFY,
+the ASP compiler, the solver driver and the validator only read it.
+
+Name mapping (done once, in the parser): PDDL names are case-insensitive and
+stored in lower case; variables keep their leading ``?`` (``?x``); a *term* is
+either a variable or an object/constant name. Types are stored with their
+direct parents; the root type is ``object``. Costs: with
+``(:metric minimize (total-cost))`` an action costs the sum of its
+``(increase (total-cost) ...)`` terms (0 when it has none); without a metric
+every action costs 1 (unit cost), as in Fast Downward.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+
+from vbp_asp.errors import SourcePos
+
+ROOT_TYPE = "object"
+
+
+def is_variable(term: str) -> bool:
+    """True for an action parameter (``?x``), false for an object name."""
+    return term.startswith("?")
+
+
+@dataclass(frozen=True, order=True)
+class Atom:
+    """A predicate applied to terms, e.g. ``(inside ?o ?c)`` or ``(hot water)``."""
+
+    predicate: str
+    args: tuple[str, ...] = ()
+
+    def substitute(self, binding: Mapping[str, str]) -> Atom:
+        """This atom with every variable in ``binding`` replaced by its value."""
+        return Atom(self.predicate, tuple(binding.get(a, a) for a in self.args))
+
+    def __str__(self) -> str:
+        return "(" + " ".join((self.predicate, *self.args)) + ")"
+
+
+@dataclass(frozen=True, order=True)
+class Literal:
+    """An atom or its negation (in preconditions and goals)."""
+
+    atom: Atom
+    positive: bool = True
+
+    def __str__(self) -> str:
+        return str(self.atom) if self.positive else f"(not {self.atom})"
+
+
+@dataclass(frozen=True)
+class Equality:
+    """``(= a b)`` (positive) or ``(not (= a b))`` between two terms."""
+
+    left: str
+    right: str
+    positive: bool = True
+
+    def __str__(self) -> str:
+        eq = f"(= {self.left} {self.right})"
+        return eq if self.positive else f"(not {eq})"
+
+
+@dataclass(frozen=True)
+class TypedName:
+    """A parameter or object with its type(s); several types mean ``either``."""
+
+    name: str
+    types: tuple[str, ...] = (ROOT_TYPE,)
+
+
+@dataclass(frozen=True)
+class Predicate:
+    """A predicate (or static function) signature."""
+
+    name: str
+    parameters: tuple[TypedName, ...] = ()
+
+    @property
+    def arity(self) -> int:
+        return len(self.parameters)
+
+
+@dataclass(frozen=True)
+class CostTerm:
+    """One ``(increase (total-cost) X)``: X is a constant or a static function term."""
+
+    constant: int = 0
+    function: Atom | None = None
+
+
+@dataclass(frozen=True)
+class Action:
+    """An action schema; ``pos`` is where it was defined (not part of equality)."""
+
+    name: str
+    parameters: tuple[TypedName, ...]
+    preconditions: tuple[Literal, ...] = ()
+    equalities: tuple[Equality, ...] = ()
+    add_effects: tuple[Atom, ...] = ()
+    del_effects: tuple[Atom, ...] = ()
+    cost: tuple[CostTerm, ...] = ()
+    pos: SourcePos | None = field(default=None, compare=False, repr=False)
+
+    @property
+    def parameter_names(self) -> tuple[str, ...]:
+        return tuple(p.name for p in self.parameters)
+
+    def atoms(self) -> Iterable[Atom]:
+        """Every atom in preconditions and effects."""
+        yield from (lit.atom for lit in self.preconditions)
+        yield from self.add_effects
+        yield from self.del_effects
+
+
+@dataclass(frozen=True, order=True)
+class GroundAction:
+    """An action schema name with one object per parameter: one plan step."""
+
+    name: str
+    args: tuple[str, ...] = ()
+
+    def __str__(self) -> str:
+        return "(" + " ".join((self.name, *self.args)) + ")"
+
+
+@dataclass(frozen=True, eq=False)
+class Task:
+    """A typed STRIPS planning task with action costs (domain + problem)."""
+
+    domain_name: str
+    problem_name: str
+    types: Mapping[str, tuple[str, ...]]
+    objects: Mapping[str, tuple[str, ...]]
+    predicates: Mapping[str, Predicate]
+    functions: Mapping[str, Predicate]
+    actions: tuple[Action, ...]
+    init: frozenset[Atom]
+    function_values: Mapping[Atom, int]
+    goal: tuple[Literal, ...]
+    metric: bool = False
+    domain_path: str = ""
+    problem_path: str = ""
+
+    # -- types -----------------------------------------------------------------
+
+    def supertypes(self, type_name: str) -> frozenset[str]:
+        """The type itself and all its ancestors (always including ``object``)."""
+        seen: set[str] = set()
+        todo = [type_name]
+        while todo:
+            t = todo.pop()
+            if t not in seen:
+                seen.add(t)
+                todo.extend(self.types.get(t, ()))
+        seen.add(ROOT_TYPE)
+        return frozenset(seen)
+
+    @cached_property
+    def _object_types(self) -> dict[str, frozenset[str]]:
+        closure: dict[str, frozenset[str]] = {}
+        for obj, declared in self.objects.items():
+            closure[obj] = frozenset().union(*(self.supertypes(t) for t in declared))
+        return closure
+
+    def types_of(self, obj: str) -> frozenset[str]:
+        """All types an object belongs to (declared types and their ancestors)."""
+        return self._object_types[obj]
+
+    def has_type(self, obj: str, types: tuple[str, ...]) -> bool:
+        """True if ``obj`` belongs to one of ``types`` (an ``either`` list)."""
+        return any(t in self._object_types[obj] for t in types)
+
+    def objects_of(self, types: tuple[str, ...]) -> tuple[str, ...]:
+        """All objects (sorted) of one of the given types."""
+        return tuple(sorted(o for o in self.objects if self.has_type(o, types)))
+
+    # -- predicates --------------------------------------------------------------
+
+    @cached_property
+    def fluent_predicates(self) -> frozenset[str]:
+        """Predicates that some action adds or deletes."""
+        return frozenset(
+            atom.predicate
+            for action in self.actions
+            for atom in (*action.add_effects, *action.del_effects)
+        )
+
+    @cached_property
+    def static_predicates(self) -> frozenset[str]:
+        """Predicates that no action changes: their truth is fixed by ``init``."""
+        return frozenset(self.predicates) - self.fluent_predicates
+
+    def action(self, name: str) -> Action:
+        """The schema called ``name`` (KeyError if there is none)."""
+        for action in self.actions:
+            if action.name == name:
+                return action
+        raise KeyError(name)
+
+    # -- costs -------------------------------------------------------------------
+
+    @property
+    def unit_cost(self) -> bool:
+        """True when every action costs 1 (no metric in the problem)."""
+        return not self.metric
+
+    def ground_cost(self, action: Action, args: tuple[str, ...]) -> int:
+        """Cost of one instance of ``action`` (function values default to 0)."""
+        if not self.metric:
+            return 1
+        binding = dict(zip(action.parameter_names, args))
+        total = 0
+        for term in action.cost:
+            if term.function is None:
+                total += term.constant
+            else:
+                total += self.function_values.get(term.function.substitute(binding), 0)
+        return total
+
+
+#: MODIFY's restriction of the actions offered to a view, as the ASP compiler
+#: consumes it: schema name -> the set of partial groundings allowed for it, each
+#: a frozenset of (parameter name, object) pairs. A schema absent from the mapping
+#: is offered unrestricted; a schema mapped to an empty set is not offered at all.
+#: An empty partial grounding (``frozenset()``) also means "unrestricted".
+Pins = Mapping[str, frozenset[frozenset[tuple[str, str]]]]
