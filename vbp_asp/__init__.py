@@ -1,1 +1,36 @@
-"""vbp-asp: view-based planning on answer set programming."""
+"""vbp-asp: view-based symbolic planning (Hasler, Tanneberg, Gienger) on clingo.
+
+The pipeline, one module per stage: ``pddl`` (text -> ``task.Task``), ``views``
+(YAML -> views), ``filter`` (FILTER), ``modify`` (MODIFY -> pins), ``compiler``
+(task -> ASP), ``solver`` (clingo, modes S/O), ``validate`` (independent
+simulator), ``planner`` (Algorithm 1), with ``api`` and ``cli`` on top.
+
+The public names below are imported lazily, so ``import vbp_asp.task`` (or the
+CLI's start-up) does not pay for loading clingo.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+__version__ = "0.1.0"
+
+_PUBLIC = {
+    "plan": "vbp_asp.api",
+    "load_task": "vbp_asp.loader",
+    "load_views": "vbp_asp.views",
+    "PlanResult": "vbp_asp.result",
+    "Status": "vbp_asp.result",
+    "ViewResult": "vbp_asp.result",
+    "GroundAction": "vbp_asp.task",
+    "Task": "vbp_asp.task",
+}
+
+__all__ = sorted(_PUBLIC)
+
+
+def __getattr__(name: str) -> Any:
+    if name in _PUBLIC:
+        return getattr(importlib.import_module(_PUBLIC[name]), name)
+    raise AttributeError(f"module 'vbp_asp' has no attribute {name!r}")

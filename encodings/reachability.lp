@@ -1,0 +1,22 @@
+% reachability.lp -- program part `base`: delete-relaxed reachability and the initial state.
+%
+% Reads (facts and schema rules written by vbp_asp/compiler.py):
+%   init(F)    fluent atom F is true in the initial state
+%   poss(A)    action instance A is delete-relaxed reachable (one rule per schema)
+%   add(A,F)   A adds fluent F
+% Writes:
+%   reach(F)   F is true in some delete-relaxed reachable state; the schema rules
+%              for poss/1 read it, so the grounder computes the relaxed fixpoint
+%              (positive and stratified) and grounds only reachable actions
+%   holds(F,0) F is true at time step 0
+% Declares every predicate the compiler may leave without rules, so that tasks
+% without e.g. negative preconditions or function values ground without warnings.
+
+#defined init/1.   #defined static/1.  #defined type/2.   #defined fvalue/2.
+#defined goal/1.   #defined ngoal/1.   #defined poss/1.   #defined pre/2.
+#defined npre/2.   #defined add/2.     #defined del/2.    #defined cost/2.
+
+reach(F) :- init(F).
+reach(F) :- poss(A), add(A,F).
+
+holds(F,0) :- init(F).

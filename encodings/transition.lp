@@ -1,0 +1,35 @@
+% transition.lp -- program part `step(t)`: the state transition from t-1 to t.
+%
+% Shared by the sequential (mode O) and the parallel (mode S) encodings; which
+% sets of actions may occur together is decided by sequential.lp / parallel.lp.
+% Reads:  occurs(A,t) (chosen there), pre/2, npre/2, add/2, del/2, cost/2, holds/2.
+%         del(A,F) is the *effective* delete: the compiler omits deletes that the
+%         same instance also adds (PDDL: add wins), so add/2 and del/2 are disjoint.
+% Writes:
+%   holds(F,t)    fluent F is true after step t (only reachable fluents occur)
+%   deleted(F,t)  some action occurring at step t deletes F
+%   added(F,t)    some action occurring at step t adds F
+%   used(t)       some action occurs at step t
+% Minimizes the summed cost of all occurring actions (zero-cost actions add nothing).
+
+#program step(t).
+
+:- occurs(A,t), pre(A,F),  not holds(F,t-1).
+:- occurs(A,t), npre(A,F), holds(F,t-1).
+
+added(F,t)   :- occurs(A,t), add(A,F).
+deleted(F,t) :- occurs(A,t), del(A,F).
+
+holds(F,t) :- added(F,t).
+holds(F,t) :- holds(F,t-1), not deleted(F,t).
+
+used(t) :- occurs(_,t).
+
+% Empty steps only at the end of a plan (if step t-1 is empty, so is step t).
+% Sound symmetry breaking: dropping empty steps never changes a plan, and with it
+% horizon h covers exactly the plans of at most h steps.
+:- used(t), t > 1, not used(t-1).
+
+#minimize { C,A,t : occurs(A,t), cost(A,C) }.
+
+#show occurs/2.

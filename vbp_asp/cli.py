@@ -1,0 +1,167 @@
+"""The ``vbp-asp`` command line (SPEC §6): plan, catalog, compile, validate, encodings, bench.
+
+Every input error is printed as one ``path:line:col: error: ...`` line on stderr
+and mapped to the exit codes of :mod:`vbp_asp.exitcodes`; no traceback reaches
+the user except for internal errors, which exit with 40.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import shlex
+import sys
+from collections.abc import Sequence
+
+from vbp_asp import exitcodes
+from vbp_asp.errors import OptionError, UnsupportedFeatureError, VbpError
+
+log = logging.getLogger("vbp_asp")
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that raises OptionError instead of exiting with code 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        raise OptionError(f"{message} (see 'vbp-asp {self.prog.split()[-1]} --help')"
+                          if " " in self.prog else message)
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got '{text}'") from None
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got '{text}'")
+    return value
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got '{text}'") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got '{text}'")
+    return value
+
+
+def _add_solver_options(cmd: argparse.ArgumentParser, default_modes: str) -> None:
+    cmd.add_argument("--modes", default=default_modes,
+                     help="one letter per view, S (fast) or O (proven minimal cost); "
+                          f"one letter for all views (default {default_modes})")
+    cmd.add_argument("--timeout", type=_positive_float, default=None,
+                     help="time limit in seconds for the whole run (per goal for catalog)")
+    cmd.add_argument("--max-horizon", type=_positive_int, default=200,
+                     help="largest horizon (steps) tried per view (default 200)")
+    cmd.add_argument("--seed", type=int, default=0, help="clingo's random seed (default 0)")
+    cmd.add_argument("--clingo", default="", metavar="'ARGS'",
+                     help="options passed to clingo, e.g. --clingo='--opt-strategy=usc'")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of every sub-command."""
+    parser = _Parser(prog="vbp-asp", description="View-based planning on answer set programming.")
+    parser.add_argument("--version", action="version", version="vbp-asp 0.1.0")
+    parser.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    cmd = sub.add_parser("plan", help="plan one problem (the main job)")
+    cmd.add_argument("domain")
+    cmd.add_argument("problem")
+    cmd.add_argument("--views", default=None, help="views file (YAML); none: one view")
+    _add_solver_options(cmd, "S")
+    cmd.add_argument("--plan-file", default=None, help="also write the plan to this file")
+    cmd.add_argument("--json", action="store_true", help="print the result as JSON")
+    cmd.add_argument("--keep-programs", default=None, metavar="DIR",
+                     help="write each view's ASP program and pins to DIR")
+
+    cmd = sub.add_parser("catalog", help="run every goal of a goal catalog")
+    cmd.add_argument("catalog")
+    _add_solver_options(cmd, "SSO")
+    cmd.add_argument("--only", default="", help="comma-separated goal ids to run")
+    cmd.add_argument("--json", action="store_true", help="print the results as JSON")
+    cmd.add_argument("--export", default=None, metavar="DIR",
+                     help="write each entry as a standalone PDDL problem instead of planning")
+
+    cmd = sub.add_parser("compile", help="write one view's self-contained ASP program")
+    cmd.add_argument("domain")
+    cmd.add_argument("problem")
+    cmd.add_argument("--views", default=None)
+    cmd.add_argument("--view", type=_positive_int, default=None, help="view number (1-based)")
+    cmd.add_argument("--pins", default=None, help="pins file of the view (from --keep-programs)")
+    cmd.add_argument("--mode", default="O", help="O (sequential) or S (parallel)")
+    cmd.add_argument("-o", "--output", default=None, help="output file (default: stdout)")
+
+    cmd = sub.add_parser("validate", help="check a plan against a task")
+    cmd.add_argument("domain")
+    cmd.add_argument("problem")
+    cmd.add_argument("plan")
+
+    cmd = sub.add_parser("encodings", help="print the encoding files (for plain clingo)")
+    cmd.add_argument("--mode", default="O", help="O (sequential) or S (parallel)")
+
+    cmd = sub.add_parser("bench", help="benchmarks side by side with Fast Downward")
+    cmd.add_argument("args", nargs=argparse.REMAINDER)
+    return parser
+
+
+def _configure_logging(quiet: bool) -> None:
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("%(levelname)s: %(message)s"))
+    root = logging.getLogger("vbp_asp")
+    root.handlers[:] = [handler]
+    root.setLevel(logging.ERROR if quiet else logging.WARNING)
+    root.propagate = False
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the console script; returns the exit code."""
+    args_list = list(sys.argv[1:] if argv is None else argv)
+    try:
+        args = build_parser().parse_args(args_list)
+    except OptionError as exc:
+        print(exc.render(), file=sys.stderr)
+        return exitcodes.INPUT_ERROR
+    except SystemExit as exc:  # --help / --version
+        return int(exc.code or 0)
+    _configure_logging(args.quiet)
+    from vbp_asp import commands  # deferred: keeps --help fast
+
+    handlers = {
+        "plan": commands.run_plan,
+        "catalog": commands.run_catalog_command,
+        "compile": commands.run_compile,
+        "validate": commands.run_validate,
+        "encodings": commands.run_encodings,
+        "bench": commands.run_bench,
+    }
+    try:
+        if getattr(args, "clingo", ""):
+            args.clingo_args = tuple(shlex.split(args.clingo))
+        else:
+            args.clingo_args = ()
+        return handlers[args.command](args)
+    except UnsupportedFeatureError as exc:
+        print(exc.render(), file=sys.stderr)
+        return exitcodes.UNSUPPORTED
+    except VbpError as exc:
+        print(exc.render(), file=sys.stderr)
+        return exitcodes.INPUT_ERROR
+    except ValueError as exc:  # e.g. shlex on an unbalanced quote
+        print(f"error: {exc}", file=sys.stderr)
+        return exitcodes.INPUT_ERROR
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return exitcodes.TIMEOUT
+
+
+def json_dump(data: object) -> str:
+    """JSON text as the CLI prints it."""
+    return json.dumps(data, indent=2, sort_keys=False)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
