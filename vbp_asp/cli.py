@@ -65,10 +65,11 @@ def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every sub-command."""
     parser = _Parser(prog="vbp-asp", description="View-based planning on answer set programming.")
     parser.add_argument("--version", action="version", version="vbp-asp 0.1.0")
-    parser.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+    common = _Parser(add_help=False)
+    common.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    cmd = sub.add_parser("plan", help="plan one problem (the main job)")
+    cmd = sub.add_parser("plan", parents=[common], help="plan one problem (the main job)")
     cmd.add_argument("domain")
     cmd.add_argument("problem")
     cmd.add_argument("--views", default=None, help="views file (YAML); none: one view")
@@ -78,7 +79,7 @@ def build_parser() -> argparse.ArgumentParser:
     cmd.add_argument("--keep-programs", default=None, metavar="DIR",
                      help="write each view's ASP program and pins to DIR")
 
-    cmd = sub.add_parser("catalog", help="run every goal of a goal catalog")
+    cmd = sub.add_parser("catalog", parents=[common], help="run every goal of a goal catalog")
     cmd.add_argument("catalog")
     _add_solver_options(cmd, "SSO")
     cmd.add_argument("--only", default="", help="comma-separated goal ids to run")
@@ -86,7 +87,7 @@ def build_parser() -> argparse.ArgumentParser:
     cmd.add_argument("--export", default=None, metavar="DIR",
                      help="write each entry as a standalone PDDL problem instead of planning")
 
-    cmd = sub.add_parser("compile", help="write one view's self-contained ASP program")
+    cmd = sub.add_parser("compile", parents=[common], help="write one view's self-contained ASP program")
     cmd.add_argument("domain")
     cmd.add_argument("problem")
     cmd.add_argument("--views", default=None)
@@ -95,15 +96,15 @@ def build_parser() -> argparse.ArgumentParser:
     cmd.add_argument("--mode", default="O", help="O (sequential) or S (parallel)")
     cmd.add_argument("-o", "--output", default=None, help="output file (default: stdout)")
 
-    cmd = sub.add_parser("validate", help="check a plan against a task")
+    cmd = sub.add_parser("validate", parents=[common], help="check a plan against a task")
     cmd.add_argument("domain")
     cmd.add_argument("problem")
     cmd.add_argument("plan")
 
-    cmd = sub.add_parser("encodings", help="print the encoding files (for plain clingo)")
+    cmd = sub.add_parser("encodings", parents=[common], help="print the encoding files (for plain clingo)")
     cmd.add_argument("--mode", default="O", help="O (sequential) or S (parallel)")
 
-    cmd = sub.add_parser("bench", help="benchmarks side by side with Fast Downward")
+    cmd = sub.add_parser("bench", parents=[common], help="benchmarks side by side with Fast Downward")
     cmd.add_argument("args", nargs=argparse.REMAINDER)
     return parser
 

@@ -109,11 +109,6 @@ def plan_task(
     modes = expand_modes(options.modes, len(spec.views))
     deadline = None if options.timeout is None else started + options.timeout
 
-    proof = analyse_goal(task)
-    if proof is not None:
-        return PlanResult(Status.UNSOLVABLE, unit_cost=task.unit_cost, reason=proof.reason,
-                          seconds=time.monotonic() - started)
-
     offer = initial_offer(task)
     records: list[ViewResult] = []
     outcome: SolveOutcome | None = None
@@ -165,13 +160,22 @@ def _solve_view(task: Task, view: View, mode: str, pins: Pins, options: PlanOpti
 
 def _no_plan(task: Task, view: View, view_count: int, outcome: SolveOutcome,
              records: list[ViewResult], started: float) -> PlanResult:
-    """Map a view without a plan to the run's status (SPEC §5)."""
+    """Map a view without a plan to the run's status (SPEC §5).
+
+    Only view 1 (a relaxation) or the full task can prove unsolvability; when a
+    later view has no plan, the full task is analysed once more before the run
+    is reported ``failed``.
+    """
     status = outcome.status
     reason = outcome.reason
     if status is Status.UNSOLVABLE and view.index > 1:
-        status = Status.FAILED
-        reason = (f"view {view.index} of {view_count} found no plan under MODIFY's "
-                  f"restriction ({outcome.reason}); this is not a proof of unsolvability")
+        proof = analyse_goal(task)
+        if proof is not None:
+            reason = f"full task: {proof.reason}"
+        else:
+            status = Status.FAILED
+            reason = (f"view {view.index} of {view_count} found no plan under MODIFY's "
+                      f"restriction ({outcome.reason}); this is not a proof of unsolvability")
     elif status is Status.TIMEOUT and view.index > 1 and outcome.reason.startswith("no plan up to"):
         reason = f"view {view.index}: {outcome.reason}"
     return PlanResult(status, unit_cost=task.unit_cost, reason=reason, views=records,

@@ -2,9 +2,10 @@
 ; The goal catalog (catalog.yaml) replaces the :goal below by each entry's goal.
 ;
 ; Scene: the robot hand is empty; the table holds the hair dryer, the plate, the
-; tray, the glass, the mug, the white bread, the tea bags, the milk pitcher, the
-; cola bottle and the pringles box (pringles inside).  The water pitcher stands
-; in the fridge (chilled water); milk and cola are at room temperature (warm).
+; tray, the glass, the mug, the white bread, the tea bags, the water pitcher, the
+; milk pitcher, the cola bottle and the pringles box (pringles inside).  The
+; water is cold (fresh from the tap); milk, cola and everything else are at room
+; temperature (warm).  The fridge is empty.
 ; The other devices stand in the kitchen (inside nothing); all are off, the ones
 ; with a door or lid are closed.  Places without a door are open.
 (define (problem kitchen-scene)
@@ -91,7 +92,7 @@
     (whole blender) (whole hair_dryer) (whole fridge) (whole contact_grill)
 
     ; ---- S: content
-    (inside water water_pitcher) (inside water_pitcher fridge)
+    (inside water water_pitcher) (inside water_pitcher table)
     (inside milk milk_pitcher) (inside milk_pitcher table)
     (inside cola cola_bottle) (inside cola_bottle table)
     (inside pringles pringles_box) (inside pringles_box table)

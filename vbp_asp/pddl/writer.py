@@ -10,6 +10,7 @@ out (a constant that no action mentions would then be repeated).
 
 from __future__ import annotations
 
+import textwrap
 from collections.abc import Collection, Iterable
 
 from vbp_asp.task import ROOT_TYPE, Literal, Task, is_variable
@@ -43,7 +44,10 @@ def _objects(task: Task, skip: Collection[str]) -> Iterable[str]:
         if name not in skip:
             groups.setdefault(types, []).append(name)
     for types, names in groups.items():
-        yield "    " + " ".join(names) + _type_suffix(types)
+        lines = textwrap.wrap(" ".join(names), width=72, break_on_hyphens=False,
+                              break_long_words=False)
+        lines[-1] += _type_suffix(types)
+        yield from ("    " + line for line in lines)
 
 
 def problem_to_pddl(task: Task, goal: tuple[Literal, ...] | None = None,

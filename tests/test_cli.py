@@ -1,0 +1,137 @@
+"""The command line, in process: outputs, files, exit codes, error messages."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from vbp_asp import exitcodes
+from vbp_asp.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+BENCH = ROOT.parent / "shared" / "benchmarks"
+needs_bench = pytest.mark.skipif(not BENCH.is_dir(), reason="shared benchmarks absent")
+
+DOMAIN = """
+(define (domain lamp)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types lamp)
+  (:predicates (on ?l - lamp) (off ?l - lamp) (hot ?l - lamp) (cold ?l - lamp))
+  (:action switch_on :parameters (?l - lamp)
+    :precondition (and (off ?l)) :effect (and (on ?l) (not (off ?l))))
+  (:action heat :parameters (?l - lamp)
+    :precondition (and (on ?l)) :effect (and (hot ?l) (not (cold ?l))))
+  (:action cool :parameters (?l - lamp)
+    :precondition (and (not (on ?l))) :effect (and (cold ?l) (not (hot ?l)))))
+"""
+PROBLEM = """
+(define (problem p) (:domain lamp) (:objects a - lamp)
+  (:init (off a) (cold a)) (:goal (and GOAL)))
+"""
+
+
+@pytest.fixture
+def lamp(tmp_path: Path):
+    def write(goal: str = "(hot a)") -> tuple[str, str]:
+        domain = tmp_path / "domain.pddl"
+        problem = tmp_path / "problem.pddl"
+        domain.write_text(DOMAIN)
+        problem.write_text(PROBLEM.replace("GOAL", goal))
+        return str(domain), str(problem)
+    return write
+
+
+def test_plan_prints_ipc_plan_and_writes_plan_file(lamp, tmp_path, capsys) -> None:
+    domain, problem = lamp()
+    out = tmp_path / "out.plan"
+    assert main(["plan", domain, problem, "--modes", "O", "--plan-file", str(out)]) == 0
+    captured = capsys.readouterr()
+    assert captured.out == "(switch_on a)\n(heat a)\n; cost = 2 (unit cost)\n"
+    assert "view 1/1 [O] solved-optimally" in captured.err
+    assert out.read_text() == captured.out
+    assert main(["validate", domain, problem, str(out)]) == exitcodes.SOLVED
+    assert "plan valid: 2 steps, cost = 2 (unit cost)" in capsys.readouterr().out
+
+
+def test_plan_json(lamp, capsys) -> None:
+    domain, problem = lamp()
+    assert main(["plan", domain, problem, "--json", "-q"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["status"] == "solved" and data["cost"] == 2
+    assert data["plan"] == ["(switch_on a)", "(heat a)"]
+    (view,) = data["views"]
+    assert view["index"] == 1 and view["horizon"] >= 1 and view["ground_rules"] > 0
+    assert set(view["predicates"]) == {"on", "off", "hot", "cold"}
+
+
+def test_unsolvable_exit_code_and_reason(lamp, capsys) -> None:
+    domain, problem = lamp("(hot a) (cold a)")
+    assert main(["plan", domain, problem]) == exitcodes.UNSOLVABLE
+    err = capsys.readouterr().err
+    assert "status: unsolvable" in err and "(hot a)" in err and "(cold a)" in err
+
+
+def test_validate_rejects_a_broken_plan(lamp, tmp_path, capsys) -> None:
+    domain, problem = lamp()
+    bad = tmp_path / "bad.plan"
+    bad.write_text("(heat a)\n")
+    assert main(["validate", domain, problem, str(bad)]) == exitcodes.PLAN_INVALID
+    assert "plan invalid" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("argv, code, message", [
+    (["plan", "nope.pddl", "nope.pddl"], exitcodes.INPUT_ERROR, "nope.pddl:1:1: error: no such file 'nope.pddl'"),
+    (["plan"], exitcodes.INPUT_ERROR, "error: the following arguments are required: domain, problem"),
+    (["frobnicate"], exitcodes.INPUT_ERROR, "error: argument command: invalid choice: 'frobnicate'"),
+    (["plan", "d", "p", "--timeout", "-3"], exitcodes.INPUT_ERROR, "expected a positive number of seconds, got '-3'"),
+])
+def test_bad_invocations_give_one_line_and_exit_30(argv, code, message, capsys) -> None:
+    assert main(argv) == code
+    err = capsys.readouterr().err
+    assert message in err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_bad_modes(lamp, capsys) -> None:
+    domain, problem = lamp()
+    assert main(["plan", domain, problem, "--modes", "OX"]) == exitcodes.INPUT_ERROR
+    assert "error: modes must be letters S or O" in capsys.readouterr().err
+
+
+def test_unsupported_feature_exit_31(tmp_path, capsys) -> None:
+    domain = tmp_path / "d.pddl"
+    domain.write_text(DOMAIN.replace("(and (hot ?l) (not (cold ?l)))",
+                                     "(and (when (on ?l) (hot ?l)))"))
+    problem = tmp_path / "p.pddl"
+    problem.write_text(PROBLEM.replace("GOAL", "(hot a)"))
+    assert main(["plan", str(domain), str(problem)]) == exitcodes.UNSUPPORTED
+    err = capsys.readouterr().err
+    assert "error: unsupported PDDL feature 'when'" in err and f"{domain}:" in err
+
+
+def test_compile_runs_with_plain_clingo(lamp, tmp_path, capsys) -> None:
+    domain, problem = lamp()
+    program = tmp_path / "view.lp"
+    assert main(["compile", domain, problem, "-o", str(program)]) == 0
+    assert main(["encodings", "--mode", "O"]) == 0
+    files = capsys.readouterr().out.split()
+    assert files and all(Path(f).is_file() for f in files)
+    run = subprocess.run([sys.executable, "-m", "clingo", *files, str(program), "--outf=2"],
+                         capture_output=True, text=True, timeout=60)
+    data = json.loads(run.stdout)
+    assert data["Result"] in ("OPTIMUM FOUND", "SATISFIABLE")
+    assert data["Models"]["Costs"][-1] == 2
+
+
+@needs_bench
+def test_keep_programs_writes_each_view(tmp_path, capsys) -> None:
+    domain = BENCH / "blocksworld" / "domain.pddl"
+    problem = BENCH / "blocksworld" / "instance-1.pddl"
+    keep = tmp_path / "programs"
+    assert main(["plan", str(domain), str(problem), "--modes", "O", "--keep-programs", str(keep)]) == 0
+    assert "; cost = 6 (unit cost)" in capsys.readouterr().out
+    assert sorted(p.name for p in keep.iterdir()) == ["view-1.lp", "view-1.pins.json"]
