@@ -15,7 +15,7 @@
 
 #program step(t).
 
-{ occurs(A,t) : poss(A) }.
+{ occurs(A,t) : candidate(A) }.
 
 deleted2(F,t) :- 2 #count { A : occurs(A,t), del(A,F) }, deleted(F,t).
 added2(F,t)   :- 2 #count { A : occurs(A,t), add(A,F) }, added(F,t).

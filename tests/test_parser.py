@@ -4,6 +4,7 @@ and every shipped IPC benchmark."""
 from __future__ import annotations
 
 import logging
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -110,6 +111,13 @@ def test_either_types_hierarchy_and_implicit_parent_types() -> None:
     assert task.has_type("t", ("vehicle",)) and not task.has_type("b", ("car",))
 
 
+def test_a_type_in_its_own_parent_list_is_not_a_cycle() -> None:
+    domain = """(define (domain s) (:requirements :typing)
+      (:types thing hand food - thing) (:predicates (held ?f - food)))"""
+    assert parse_domain(domain).types == {"object": (), "thing": ("object",),
+                                          "hand": ("thing",), "food": ("thing",)}
+
+
 def test_constant_costs_add_after_delete_and_duplicates() -> None:
     domain = """(define (domain c) (:requirements :strips :action-costs)
       (:predicates (p) (q))
@@ -154,13 +162,35 @@ def test_adl_flag_alone_is_accepted_and_covers_negation() -> None:
     assert task.goal == () and task.init == frozenset()
 
 
-def test_undeclared_requirement_is_a_warning(caplog: pytest.LogCaptureFixture) -> None:
+class _Collect(logging.Handler):
+    def __init__(self) -> None:
+        super().__init__(logging.WARNING)
+        self.records: list[logging.LogRecord] = []
+
+    def emit(self, record: logging.LogRecord) -> None:
+        self.records.append(record)
+
+
+@pytest.fixture
+def warnings() -> Iterator[list[logging.LogRecord]]:
+    """Warnings of the PDDL front end, captured whatever the CLI did to logging."""
+    logger = logging.getLogger("vbp_asp.pddl")
+    handler, old_level, old_propagate = _Collect(), logger.level, logger.propagate
+    logger.addHandler(handler)
+    logger.setLevel(logging.WARNING)
+    logger.propagate = False
+    yield handler.records
+    logger.removeHandler(handler)
+    logger.setLevel(old_level)
+    logger.propagate = old_propagate
+
+
+def test_undeclared_requirement_is_a_warning(warnings: list[logging.LogRecord]) -> None:
     domain = """(define (domain w) (:requirements :strips)
       (:types t) (:predicates (p ?x - t)) (:action x :parameters (?x - t)
       :precondition (not (p ?x)) :effect (p ?x)))"""
-    with caplog.at_level(logging.WARNING):
-        parse_domain(domain, "w.pddl")
-    assert [r.getMessage() for r in caplog.records] == [
+    parse_domain(domain, "w.pddl")
+    assert [r.getMessage() for r in warnings] == [
         "w.pddl:2:7: warning: requirement ':typing' used but not declared",
         "w.pddl:3:27: warning: requirement ':negative-preconditions' used but not declared"]
 
@@ -348,12 +378,11 @@ def test_elevators_costs_come_from_static_functions() -> None:
 
 
 @needs_benchmarks
-def test_childsnack_constant_and_miconic_warning(caplog: pytest.LogCaptureFixture) -> None:
+def test_childsnack_constant_and_miconic_warning(warnings: list[logging.LogRecord]) -> None:
     snack = load_task(BENCHMARKS / "childsnack/domain.pddl",
                       BENCHMARKS / "childsnack/instance-1.pddl")
     assert len(snack.objects) == 32 and snack.objects["kitchen"] == ("place",)
-    with caplog.at_level(logging.WARNING):
-        load_task(BENCHMARKS / "miconic/domain.pddl", BENCHMARKS / "miconic/instance-1.pddl")
-    assert [r.getMessage() for r in caplog.records] == [
+    load_task(BENCHMARKS / "miconic/domain.pddl", BENCHMARKS / "miconic/instance-1.pddl")
+    assert [r.getMessage() for r in warnings] == [
         f"{BENCHMARKS / 'miconic/domain.pddl'}:3:3: warning: "
         "requirement ':typing' used but not declared"]

@@ -49,8 +49,9 @@ from vbp_asp.task import Action, Atom, Literal, Pins, Task, is_variable
 
 #: Encoding files per mode letter, in load order (all under ``encodings/``).
 _ENCODINGS: Mapping[str, tuple[str, ...]] = {
-    "O": ("reachability.lp", "transition.lp", "sequential.lp", "goal.lp"),
-    "S": ("reachability.lp", "transition.lp", "parallel.lp", "goal.lp"),
+    "O": ("reachability.lp", "relevance.lp", "transition.lp", "sequential.lp",
+          "goal_count.lp", "goal.lp"),
+    "S": ("reachability.lp", "relevance.lp", "transition.lp", "parallel.lp", "goal.lp"),
 }
 
 

@@ -213,11 +213,10 @@ def _partitions(task: Task, action: Action, terms: list[str]) -> Iterator[dict[s
         return not any(frozenset((a, b)) in must_differ for a in members for b in group)
 
     def assign(i: int) -> bool:
-        if len(results) > MAX_PARTITIONS:
-            return False
+        """Place groups i.. into blocks; False once there are too many partitions."""
         if i == len(groups):
             results.append({t: b for b, (members, _) in enumerate(blocks) for t in members})
-            return True
+            return len(results) <= MAX_PARTITIONS
         group = groups[i]
         objects = frozenset.intersection(*(domain[t] for t in group))
         if not objects or any(frozenset((a, b)) in must_differ for a in group for b in group):

@@ -75,7 +75,7 @@ def _parse_step(line: str, start: SourcePos) -> GroundAction:
         words.append(match.group().lower())
         i = match.end()
         if i < len(line) and not (line[i].isspace() or line[i] == ")"):
-            raise error(i, f"unexpected character {_show(line, i)} in a name")
+            raise error(i, f"unexpected character {line[i]!r} in a name")
     if not words:
         raise error(i, "empty plan step '()'")
     rest = i + 1

@@ -56,9 +56,12 @@ class _Grounder:
     def __init__(self, task: Task) -> None:
         self.task = task
         self.static = task.static_predicates
+        self.ordered = {
+            a.name: {p.name: task.objects_of(p.types) for p in a.parameters} for a in task.actions
+        }
         self.domains = {
-            a.name: {p.name: frozenset(task.objects_of(p.types)) for p in a.parameters}
-            for a in task.actions
+            name: {var: frozenset(objs) for var, objs in params.items()}
+            for name, params in self.ordered.items()
         }
         self.known: set[Atom] = set()
         self.index: dict[tuple[str, tuple[int, ...]], dict[_Args, list[_Args]]] = {}
@@ -195,7 +198,7 @@ class _Grounder:
             yield binding
             return
         var = rule.free_vars[i]
-        for value in sorted(self.domains[self.task.actions[rule.schema].name][var]):
+        for value in self.ordered[self.task.actions[rule.schema].name][var]:
             yield from self._free(rule, i + 1, {**binding, var: value})
 
     def _final_checks(self, action: Action, binding: dict[str, str]) -> bool:

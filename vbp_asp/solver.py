@@ -175,11 +175,20 @@ def _solve_optimal(session: HorizonSession, base: BaseFacts, clock: _Clock,
     best: Model | None = None
     improved_at = 0
     c_min = min(base.action_costs, default=1)
+    # All actions cost the same c > 0: the first model at the first horizon h with
+    # a plan is optimal (no plan has fewer than h steps), so skip the optimization.
+    uniform = c_min > 0 and c_min == max(base.action_costs, default=1)
     while True:
         h = session.horizon
         emit("horizon", h, None if best is None else best.cost)
         bound = None if best is None else best.cost - 1
-        shot = session.solve(optimize=True, bound=bound, time_limit=clock.remaining())
+        shot = session.solve(optimize=not uniform, bound=bound, time_limit=clock.remaining())
+        if uniform and shot.model is not None and shot.status is not ShotStatus.INTERRUPTED:
+            emit("plan", h, shot.model.cost)
+            return SolveOutcome(
+                Status.SOLVED_OPTIMALLY, shot.model.plan, shot.model.cost, optimal=True,
+                proof=f"optimal: no plan within {h - 1} steps and every action costs {c_min}"
+                      if h > 0 else "optimal: the goal holds initially")
         if shot.model is not None and (best is None or shot.model.cost < best.cost):
             best, improved_at = shot.model, h
             emit("plan", h, best.cost)

@@ -96,7 +96,12 @@ class HorizonSession:
         for sa in atoms.by_signature("cost", 2):
             act, value = sa.symbol.arguments
             self._costs[act] = self._costs.get(act, 0) + value.number
-        reachable = sum(1 for _ in atoms.by_signature("poss", 1))
+        actions = sorted(sa.symbol.arguments[0] for sa in atoms.by_signature("poss", 1))
+        with self._ctl.backend() as backend:
+            for index, act in enumerate(actions, start=1):
+                fact = Function("aid", [act, Number(index)])
+                backend.add_rule([backend.add_atom(fact)])
+        reachable = len(actions)
         return BaseFacts(tuple(unreachable), tuple(self._costs.values()), reachable)
 
     def extend_to(self, horizon: int) -> None:

@@ -145,6 +145,7 @@ class Task:
     function_values: Mapping[Atom, int]
     goal: tuple[Literal, ...]
     metric: bool = False
+    constants: frozenset[str] = frozenset()
     domain_path: str = ""
     problem_path: str = ""
 

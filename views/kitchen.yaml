@@ -14,7 +14,7 @@ groups:
                clean, dirty,
                whole, granular]
   spatial:    [inside, outside, close, distant, permeable, impermeable]
-  device:     [closed, open, off, on]
+  device:     [closed, open, "off", "on"]   # quoted: YAML 1.1 reads bare on/off as booleans
 views:
   - [required, elementary]
   - [required, elementary, spatial]

@@ -1,9 +1,10 @@
 ; Kitchen domain of Hasler, Tanneberg, Gienger: "Efficient symbolic planning with
 ; views" (Sec. IV, Tables I-III), reconstructed: the paper's domain file is not
-; published.  A one-handed robot works at a kitchen table with six household
-; devices.  What a device does is modelled with ELEMENTARY ATTRIBUTES (hot, hard,
-; brown, ...) instead of compound ones like "toasted", so that one goal can be
-; reached with different devices (hot milk: microwave or hair dryer).
+; published.  A robot (its hand is the object robot_hand) works at a kitchen
+; table with six household devices.  What a device does is modelled with
+; ELEMENTARY ATTRIBUTES (hot, hard, brown, ...) instead of compound ones like
+; "toasted", so that one goal can be reached with different devices (hot milk:
+; microwave or hair dryer).
 ;
 ; Predicate groups (Table I; views/kitchen.yaml lists the same groups):
 ;   R required   : present absent                        (presence)
@@ -27,37 +28,47 @@
 ;   attribute deletes all the other values (use_microwave deletes cold and warm,
 ;   exactly as Table III a).  Aroma and taste are not exclusive but mix: a
 ;   transfer only deletes no_aroma / no_taste (Table III b).  So cola can never
-;   be hot and cold at once (combined goal 0+1 is unsolvable).
-; - Temperature: cold = fridge temperature, warm = room temperature, hot =
-;   heated.  Temperatures change only through devices.  The microwave heats wet
-;   things only (it heats water); the hair dryer gives little heat: it brings a
-;   warm (room temperature) thing to hot, not a chilled one; the fridge cools
-;   anything.  Toaster and contact grill heat solids and make them brown and
-;   dark; only the toaster dries them out to hard (the grill presses them and
-;   leaves them soft inside).  The blender crumbles whole solids to granular.
-; - Devices work only when on; the ones with a door or lid (microwave, fridge,
-;   blender, contact grill: type a_lidded_device, the only things open/close
-;   apply to) work only when closed.  The toaster has open slots and the hair
-;   dryer no cavity.  Microwave and fridge act on what is inside a container
-;   standing inside them (Table III a); toaster, grill and blender on what is
-;   directly inside them; the hair dryer on what is inside a container it has
-;   been brought close to (approach_with, while held).
+;   be hot and cold at once: combined goal 0+1 is unsolvable.
+; - Temperature: cold = chilled, warm = room temperature, hot = heated.
+;   Temperatures change only through devices.  The microwave heats wet things
+;   only (it heats water); the hair dryer gives little heat: it brings a warm
+;   (room temperature) thing to hot, not a cold one; the fridge cools anything.
+;   Toaster and contact grill heat solids and make them brown and dark; only
+;   the toaster dries them out to hard (the grill presses them and leaves them
+;   soft inside).  The blender crumbles whole solids to granular.
+; - Devices work only when on.  The ones with a door or lid (microwave, fridge,
+;   contact grill: type a_lidded_device, the only things open/close apply to)
+;   work only when closed.  The toaster's slots and the blender jar are open
+;   (their lids are not modelled); the hair dryer has no cavity.  Microwave and
+;   fridge act on what is inside a container standing inside them (Table III
+;   a); toaster, grill and blender on what is directly inside them; the hair
+;   dryer on what is inside a container it has been brought close to
+;   (approach_with, while held).  A use action changes one object: other
+;   things in the same container keep their values (no quantifiers).
 ; - Every device keeps a typed parameter with (present ?device) in its use
-;   action, so FILTER never drops the device (the role of group R).
+;   action, so FILTER never drops the device (the role of group R).  All
+;   attribute changes (E effects) are made by device and transfer actions;
+;   manipulation actions have S or D effects only, so FILTER removes them whole
+;   from view 1 and MODIFY offers them again in the view that needs them.
 ; - Manipulation: a thing is held when it is inside robot_hand.  get_out takes
 ;   a solid out of an open place into the hand, put_in (Table III c, exactly)
 ;   puts a held solid into an open place.  Places without a door (table,
-;   containers, toaster) are open in the scene and stay so.  The hand has no
-;   capacity limit (Table III c does not free the hand).  Liquids move only by
-;   pour, from a held container into an open impermeable place, so they are
-;   always in impermeable containers.  Large devices stand in the kitchen (they
-;   are inside nothing) and cannot be moved; the hair dryer lies on the table.
+;   containers, toaster, blender) are open in the scene and stay so.  The hand
+;   has no capacity limit (Table III c does not free the hand).  Liquids move
+;   only by pour, from a held container into an open impermeable container
+;   standing in an open place, so they are always in impermeable containers;
+;   liquids may mix (goals 0+3 and 1+3 put cola and water into one glass).
+;   Large devices stand in the kitchen (inside nothing) and cannot be moved;
+;   the hair dryer lies on the table.  Every movable thing is inside exactly
+;   one place at any time.
 ; - Transfers move an attribute between two things inside the same container:
 ;   mint and chamomile (from a tea bag into a hot liquid, Table III b) and salt
-;   (from a salty granular thing, crumbled pringles, onto anything: goal 5's
+;   (from a salty granular thing, crumbled pringles, onto a food: goal 5's
 ;   salty bread).
-; - absent, outside and gas belong to Table I's attributes but no action or
-;   scene fact needs them: Table III c tracks content by inside alone.
+; - absent, outside, gas, sour and dirty complete Table I's attributes but no
+;   action or scene fact needs them (Table III c tracks content by inside
+;   alone; nothing here evaporates, sours or soils).
+; - Names: open and close are both actions and predicates, as in the paper.
 ; Unit cost (no :action-costs, no metric).
 
 (define (domain kitchen)
@@ -67,8 +78,8 @@
     a_thing
     a_hand a_food a_tea_bag a_place - a_thing
     a_table a_container a_device - a_place
-    a_toaster a_hair_dryer a_lidded_device - a_device
-    a_microwave a_fridge a_blender a_contact_grill - a_lidded_device)
+    a_toaster a_blender a_hair_dryer a_lidded_device - a_device
+    a_microwave a_fridge a_contact_grill - a_lidded_device)
 
   (:predicates
     ; R required: presence
@@ -139,29 +150,28 @@
   ; Crumble a whole solid to granular.
   (:action use_blender
     :parameters (?b - a_blender ?o - a_thing)
-    :precondition (and (present ?b) (solid ?o) (whole ?o) (inside ?o ?b)
-                       (closed ?b) (on ?b))
+    :precondition (and (present ?b) (solid ?o) (whole ?o) (inside ?o ?b) (on ?b))
     :effect (and (granular ?o) (not (whole ?o))))
 
   ; -------------------------------------------------------------- transfers
 
   ; Table III b): mint aroma from ?o1 into a hot liquid ?o2, both inside ?c.
   (:action transfer_mint
-    :parameters (?o1 - a_thing ?o2 - a_thing ?c - a_container)
+    :parameters (?o1 - a_thing ?o2 - a_food ?c - a_container)
     :precondition (and (mint ?o1) (hot ?o2) (liquid ?o2)
                        (inside ?o1 ?c) (inside ?o2 ?c))
     :effect (and (mint ?o2) (not (no_aroma ?o2))))
 
   ; The chamomile analogue of Table III b).
   (:action transfer_chamomile
-    :parameters (?o1 - a_thing ?o2 - a_thing ?c - a_container)
+    :parameters (?o1 - a_thing ?o2 - a_food ?c - a_container)
     :precondition (and (chamomile ?o1) (hot ?o2) (liquid ?o2)
                        (inside ?o1 ?c) (inside ?o2 ?c))
     :effect (and (chamomile ?o2) (not (no_aroma ?o2))))
 
   ; Sprinkle a salty granular ?o1 (crumbled pringles) onto ?o2, both inside ?c.
   (:action transfer_salt
-    :parameters (?o1 - a_thing ?o2 - a_thing ?c - a_container)
+    :parameters (?o1 - a_thing ?o2 - a_food ?c - a_container)
     :precondition (and (salty ?o1) (granular ?o1) (not (= ?o1 ?o2))
                        (inside ?o1 ?c) (inside ?o2 ?c))
     :effect (and (salty ?o2) (not (no_taste ?o2))))

@@ -122,8 +122,8 @@
     ; ---- D: places without a door are open; devices with one are closed
     (open table) (open water_pitcher) (open milk_pitcher) (open cola_bottle)
     (open plate) (open pringles_box) (open glass) (open mug) (open tray)
-    (open toaster)
-    (closed microwave) (closed fridge) (closed blender) (closed contact_grill)
+    (open toaster) (open blender)
+    (closed microwave) (closed fridge) (closed contact_grill)
     ; ---- D: all devices are off
     (off toaster) (off microwave) (off blender) (off hair_dryer) (off fridge)
     (off contact_grill))

@@ -10,8 +10,10 @@ actions. Decisions (all as in Fast Downward unless said otherwise):
   would crash or silently leave the parameter without objects). A type named
   only as a parent (``car - vehicle`` without declaring ``vehicle``) is
   declared implicitly under ``object``, as every PDDL planner accepts.
-* a cyclic type hierarchy, duplicate predicates, functions, actions (Fast
-  Downward only warns) and parameters are errors.
+* a type listed as its own parent (``a b - a``, common in typed lists) is
+  ignored; a longer cycle in the type hierarchy is an error, and so are
+  duplicate predicates, functions, actions (Fast Downward only warns about
+  those) and parameters.
 * in an action, a delete effect equal to one of its add effects is dropped
   (add-after-delete semantics, exactly what Fast Downward does); repeated
   literals are kept once.
@@ -140,7 +142,7 @@ def parse_domain(text: str, path: str = "domain.pddl") -> Domain:
 
 def _parse_types(src: Source, lst: SList | None, reqs: Requirements
                  ) -> dict[str, tuple[str, ...]]:
-    """Type -> direct parents, ``object`` first; cycles are errors."""
+    """Type -> direct parents, ``object`` first; cycles (other than ``t - t``) are errors."""
     parents: dict[str, list[str]] = {ROOT_TYPE: []}
     where: dict[str, Word] = {}
     if lst is None:
@@ -157,7 +159,8 @@ def _parse_types(src: Source, lst: SList | None, reqs: Requirements
         where.setdefault(name, entry.word)
         own = parents.setdefault(name, [])
         for parent in declared:
-            if parent not in own and not (name == ROOT_TYPE and parent == ROOT_TYPE):
+            # "t u - t" makes t its own parent: harmless, as in Fast Downward
+            if parent not in own and parent != name:
                 own.append(parent)
     for name, own in parents.items():
         if len(own) > 1 and ROOT_TYPE in own:

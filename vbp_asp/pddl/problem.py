@@ -85,6 +85,7 @@ def parse_problem(text: str, domain: Domain, path: str = "problem.pddl") -> Task
         function_values=values,
         goal=tuple(dict.fromkeys(goal)),
         metric=metric,
+        constants=frozenset(domain.constants),
         domain_path=domain.path,
         problem_path=path,
     )

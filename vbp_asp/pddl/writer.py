@@ -54,7 +54,7 @@ def problem_to_pddl(task: Task, goal: tuple[Literal, ...] | None = None,
                     constants: Collection[str] | None = None) -> str:
     """The problem of ``task`` as PDDL text, with ``goal`` instead of ``task.goal`` if given."""
     goal = task.goal if goal is None else goal
-    skip = schema_constants(task) if constants is None else constants
+    skip = (task.constants or schema_constants(task)) if constants is None else constants
     lines = [f"(define (problem {task.problem_name})", f"  (:domain {task.domain_name})"]
     objects = list(_objects(task, skip))
     if objects:

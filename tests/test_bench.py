@@ -1,0 +1,232 @@
+"""The benchmark harness: runners (with a stand-in Fast Downward), scene growth,
+medians, flags, targets, options, and a smoke run on two kitchen goals."""
+
+from __future__ import annotations
+
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+from vbp_asp.bench import main as bench_main
+from vbp_asp.bench import plan_runs
+from vbp_asp.bench_checks import flags, kitchen_targets
+from vbp_asp.bench_meta import parse_options
+from vbp_asp.bench_model import Instance, RunRecord, parse_row, read_records, record_row
+from vbp_asp.bench_runners import RunSettings, find_fd_driver, run_config, view_profile
+from vbp_asp.bench_scale import grow_scene
+from vbp_asp.bench_stats import aggregate, cost_text, profile_text, time_text
+from vbp_asp.bench_suites import ipc_instances
+from vbp_asp.errors import OptionError
+from vbp_asp.loader import load_task, parse_task
+from vbp_asp.task import Atom
+
+ROOT = Path(__file__).resolve().parent.parent
+CATALOG = ROOT / "domains" / "kitchen" / "catalog.yaml"
+
+DOMAIN = """(define (domain mini) (:requirements :strips :typing)
+  (:types thing device)
+  (:predicates (cold ?t - thing) (in ?t - thing ?d - device) (on ?d - device))
+  (:action chill :parameters (?t - thing ?d - device)
+    :precondition (and (in ?t ?d) (on ?d)) :effect (cold ?t)))
+"""
+PROBLEM = """(define (problem p) (:domain mini)
+  (:objects cup - thing fridge - device)
+  (:init (in cup fridge) (on fridge))
+  (:goal (cold cup)))
+"""
+
+
+@pytest.fixture
+def mini(tmp_path: Path) -> Instance:
+    (tmp_path / "d.pddl").write_text(DOMAIN, encoding="utf-8")
+    (tmp_path / "p.pddl").write_text(PROBLEM, encoding="utf-8")
+    return Instance("ipc", "mini/p", str(tmp_path / "d.pddl"), str(tmp_path / "p.pddl"),
+                    expect="solvable", reference_opt=1, group="mini")
+
+
+def _load(instance: Instance):  # type: ignore[no-untyped-def]
+    return load_task(instance.domain, instance.problem)
+
+
+def _fake_fd(tmp_path: Path, body: str) -> str:
+    """A stand-in for fast-downward.py: ``body`` runs with sys and the cwd's sas_plan."""
+    script = tmp_path / "fake-fd.py"
+    script.write_text("import sys, time\n" + textwrap.dedent(body), encoding="utf-8")
+    return str(script)
+
+
+def test_fd_runner_validates_the_plan_and_reads_exit_codes(tmp_path: Path, mini: Instance) -> None:
+    ok = _fake_fd(tmp_path, """
+        open("sas_plan", "w").write("(chill cup fridge)\\n; cost = 1 (unit cost)\\n")
+        print("Plan cost: 1")
+    """)
+    record = run_config(mini, "lama-first", 1, RunSettings(5.0, fd_driver=ok), _load)
+    assert (record.status, record.cost, record.plan_length, record.valid) == ("solved", 1, 1, True)
+    record = run_config(mini, "seq-opt-lmcut", 1, RunSettings(5.0, fd_driver=ok), _load)
+    assert record.status == "solved-optimally" and record.inproc_seconds is None
+    bad = _fake_fd(tmp_path, 'open("sas_plan", "w").write("(chill fridge cup)\\n")\n')
+    record = run_config(mini, "lama-first", 1, RunSettings(5.0, fd_driver=bad), _load)
+    assert record.status == "invalid" and record.valid is False
+    assert "validator" in record.note
+    for code, status in ((11, "unsolvable"), (12, "failed"), (23, "timeout"), (3, "error")):
+        driver = _fake_fd(tmp_path, f"sys.exit({code})\n")
+        record = run_config(mini, "lama-first", 1, RunSettings(5.0, fd_driver=driver), _load)
+        assert (record.status, record.exit_code, record.cost) == (status, code, None)
+
+
+def test_a_run_past_the_limit_is_killed_and_counts_as_timeout(tmp_path: Path,
+                                                             mini: Instance) -> None:
+    driver = _fake_fd(tmp_path, "time.sleep(30)\n")
+    started = time.perf_counter()
+    record = run_config(mini, "lama-first", 1, RunSettings(0.2, fd_driver=driver), _load)
+    assert record.status == "timeout" and "killed" in record.note
+    assert time.perf_counter() - started < 5.0
+    slow = _fake_fd(tmp_path, """
+        time.sleep(0.6)
+        open("sas_plan", "w").write("(chill cup fridge)\\n")
+    """)
+    record = run_config(mini, "lama-first", 1, RunSettings(0.3, fd_driver=slow), _load)
+    assert record.status == "timeout" and record.cost is None
+    assert "after the limit" in record.note
+
+
+def test_vbp_runner_runs_the_cli_and_records_both_times(mini: Instance) -> None:
+    record = run_config(mini, "O", 1, RunSettings(20.0), _load)
+    assert (record.status, record.cost, record.valid) == ("solved-optimally", 1, True)
+    assert record.inproc_seconds is not None and 0 < record.inproc_seconds < record.wall_seconds
+    assert record.profile.startswith("v1O=g")
+    with pytest.raises(ValueError, match="needs a views file"):
+        run_config(mini, "OSO", 1, RunSettings(20.0), _load)
+
+
+def test_grow_scene_copies_things_and_their_facts_not_devices() -> None:
+    task = parse_task(DOMAIN, PROBLEM)
+    grown = grow_scene(task, 3, ["thing"])
+    assert sorted(grown.objects) == ["cup", "cup_2", "cup_3", "fridge"]
+    assert grown.init == task.init | {Atom("in", ("cup_2", "fridge")),
+                                      Atom("in", ("cup_3", "fridge"))}
+    assert grown.goal == task.goal and grow_scene(task, 1, ["thing"]) is task
+    with pytest.raises(OptionError, match="unknown type"):
+        grow_scene(task, 2, ["a_cup"])
+
+
+def _record(config: str, status: str, cost: int | None, wall: float, rep: int = 1,
+            instance: str = "g", expect: str = "solvable") -> RunRecord:
+    return RunRecord("kitchen", instance, instance, 0, 3, expect, None, config, rep, status,
+                     cost, wall, None if config.startswith(("lama", "seq")) else wall / 2,
+                     None if cost is None else cost, None if cost is None else True, 0)
+
+
+def test_aggregate_takes_medians_and_the_worse_status_on_ties() -> None:
+    cells = aggregate([_record("OSO", "solved", 10, 1.0), _record("OSO", "solved", 12, 2.0, 2),
+                       _record("OSO", "timeout", None, 21.0, 3),
+                       _record("S", "solved", 9, 1.0), _record("S", "timeout", None, 21.0, 2)])
+    oso, single = cells[("kitchen", "g", "OSO")], cells[("kitchen", "g", "S")]
+    assert (oso.status, oso.cost, oso.wall, oso.inproc, oso.runs) == ("solved", 11, 2.0, 1.0, 3)
+    assert single.status == "timeout" and cost_text(single) == "nan" and time_text(single) == "nan"
+    assert cost_text(oso) == "11" and time_text(oso) == "2.000"
+
+
+def test_csv_rows_round_trip() -> None:
+    record = _record("OSO", "solved", 10, 1.23456)
+    assert parse_row(record_row(record)) == RunRecord(**{**record.__dict__, "wall_seconds": 1.2346,
+                                                         "inproc_seconds": 0.6173})
+
+
+def test_flags_catch_wrong_optima_and_wrong_proofs() -> None:
+    records = [_record("seq-opt-lmcut", "solved-optimally", 10, 5.0),
+               _record("O", "solved-optimally", 11, 1.0), _record("SSS", "solved", 9, 1.0),
+               _record("OSO", "unsolvable", None, 0.2)]
+    found = flags(records, aggregate(records))
+    assert any(f.startswith("O COST MISMATCH: kitchen g") for f in found)
+    assert any(f.startswith("CHEAPER THAN OPTIMUM: kitchen g SSS") for f in found)
+    assert any(f.startswith("WRONG UNSOLVABLE: kitchen g OSO") for f in found)
+
+
+def test_targets_compare_vbp_with_lama_first() -> None:
+    records = [_record("lama-first", "solved", 10, 1.0, instance="a"),
+               _record("OSO", "solved", 9, 0.5, instance="a"),
+               _record("lama-first", "solved", 12, 1.0, instance="b"),
+               _record("OSO", "solved", 13, 0.8, instance="b"),
+               _record("lama-first", "timeout", None, 21.0, instance="u", expect="unsolvable"),
+               _record("OSO", "unsolvable", None, 0.3, instance="u", expect="unsolvable")]
+    targets = {t.name: t for t in kitchen_targets(aggregate(records), ["OSO"])}
+    assert targets["every solvable goal solved by the best VBP config"].met is True
+    cost = targets["cost <= lama-first on every goal"]
+    assert cost.met is False and cost.misses == (("b", "OSO"),)
+    assert targets["median time < lama-first's (best VBP config)"].met is True
+    assert targets["unsolvable goals proven by every VBP config in < 0.5 s"].met is True
+
+
+def test_runs_alternate_configs_and_rotate_per_repetition() -> None:
+    a, b = Instance("kitchen", "a", "d", "p"), Instance("kitchen", "b", "d", "p")
+    order = [(i.key, c, r) for i, c, r in plan_runs([([a, b], ["x", "y", "z"])], 2)]
+    assert order[:6] == [("a", "x", 1), ("a", "y", 1), ("a", "z", 1),
+                         ("b", "x", 1), ("b", "y", 1), ("b", "z", 1)]
+    assert order[6:9] == [("a", "y", 2), ("a", "z", 2), ("a", "x", 2)]
+
+
+def test_profiles_render_per_view() -> None:
+    views = [{"index": 1, "mode": "S", "ground_seconds": 0.0123, "solve_seconds": 0.5,
+              "ground_rules": 4321, "horizon": 7}]
+    assert view_profile(views) == "v1S=g0.012,s0.500,r4321,h7"
+    assert profile_text("v1S=g0.012,s0.500,r4321,h7") == \
+        "v1 S: ground 0.012 s, solve 0.500 s, 4321 rules, h 7"
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--configs", "SX"], "'SX' is neither a mode string"),
+    (["--fd-configs", "lama"], "unknown configuration(s) lama"),
+    (["--timeout", "0"], "expected a positive number"),
+    (["--suite", "nope"], "invalid choice"),
+    (["--catalog", "/nonexistent/catalog.yaml"], "no such file"),
+])
+def test_bad_options_raise_option_error(argv: list[str], message: str) -> None:
+    with pytest.raises(OptionError) as err:
+        parse_options(argv)
+    assert message in err.value.message
+
+
+def test_help_returns_zero(capsys: pytest.CaptureFixture[str]) -> None:
+    assert bench_main(["--help"]) == 0
+    assert "--suite" in capsys.readouterr().out
+
+
+def test_ipc_instances_follow_the_reference_table(tmp_path: Path) -> None:
+    (tmp_path / "reference.csv").write_text(
+        "key,domain,problem,opt_cost,lmcut_s,lama_cost,lama_s,set,source\n"
+        "bw/i-1,bw/domain.pddl,bw/i-1.pddl,6,0.1,6,0.1,regression,x\n"
+        "bw/i-9,bw/domain.pddl,bw/i-9.pddl,,60,40,0.2,performance,x\n", encoding="utf-8")
+    regression = ipc_instances(tmp_path, ["regression"])
+    assert [(i.key, i.reference_opt, i.group) for i in regression] == [("bw/i-1", 6, "bw")]
+    both = ipc_instances(tmp_path, ["regression", "performance"], only=["bw"])
+    assert [i.reference_opt for i in both] == [6, None]
+    with pytest.raises(OptionError, match="no IPC reference table"):
+        ipc_instances(tmp_path / "missing", ["regression"])
+
+
+def test_smoke_two_kitchen_goals(tmp_path: Path) -> None:
+    """Goal 4 and the unsolvable 0+1 with VBP OSO (and lama-first when installed)."""
+    out = tmp_path / "out"
+    fd = ["--fd-configs", "lama-first"] if find_fd_driver() else ["--no-fd"]
+    argv = ["--catalog", str(CATALOG), "--only", "4,0+1", "--configs", "OSO",
+            "--timeout", "4", "--out", str(out), *fd]
+    code = bench_main(argv)
+    records = read_records(out / "runs.csv")
+    expected_configs = ["lama-first", "OSO"] if find_fd_driver() else ["OSO"]
+    assert [(r.instance, r.config) for r in records] == \
+        [(g, c) for g in ("4", "0+1") for c in expected_configs]
+    by_key = {(r.instance, r.config): r for r in records}
+    assert by_key[("0+1", "OSO")].status == "unsolvable"
+    assert all(r.valid is not False for r in records) and code == 0
+    report = (out / "report.md").read_text(encoding="utf-8")
+    assert "### Cost (Table II layout)" in report and "| 0+1 |" in report
+    assert f"vbp-asp bench {' '.join(argv)}" in report
+    assert (out / "problems" / "kitchen" / "0+1.pddl").is_file()
+    assert bench_main([*argv, "--report-only"]) == 0
+    assert (out / "report.md").read_text(encoding="utf-8") == report
+    if sys.modules.get("matplotlib") is not None:
+        assert (out / "plots" / "kitchen-time.png").is_file()
