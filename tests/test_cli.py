@@ -120,7 +120,7 @@ def test_compile_runs_with_plain_clingo(lamp, tmp_path, capsys) -> None:
     assert main(["encodings", "--mode", "O"]) == 0
     files = capsys.readouterr().out.split()
     assert files and all(Path(f).is_file() for f in files)
-    run = subprocess.run([sys.executable, "-m", "clingo", *files, str(program), "--outf=2"],
+    run = subprocess.run([sys.executable, "-m", "clingo", str(program), "--outf=2"],
                          capture_output=True, text=True, timeout=60)
     data = json.loads(run.stdout)
     assert data["Result"] in ("OPTIMUM FOUND", "SATISFIABLE")
@@ -135,3 +135,27 @@ def test_keep_programs_writes_each_view(tmp_path, capsys) -> None:
     assert main(["plan", str(domain), str(problem), "--modes", "O", "--keep-programs", str(keep)]) == 0
     assert "; cost = 6 (unit cost)" in capsys.readouterr().out
     assert sorted(p.name for p in keep.iterdir()) == ["view-1.lp", "view-1.pins.json"]
+
+
+def test_kept_view_programs_reproduce_each_views_cost_with_plain_clingo(tmp_path, capsys) -> None:
+    catalog = ROOT / "domains" / "kitchen" / "catalog.yaml"
+    assert main(["catalog", str(catalog), "--export", str(tmp_path), "-q"]) == 0
+    keep = tmp_path / "keep"
+    argv = ["plan", str(ROOT / "domains" / "kitchen" / "domain.pddl"), str(tmp_path / "4.pddl"),
+            "--views", str(ROOT / "views" / "kitchen.yaml"), "--modes", "OOO", "--json", "-q",
+            "--keep-programs", str(keep)]
+    assert main(argv) == 0
+    views = json.loads(capsys.readouterr().out)["views"]
+    assert [v["optimality_proven"] for v in views] == [True, True, True]
+    for view in views:
+        program = keep / f"view-{view['index']}.lp"
+        run = subprocess.run([sys.executable, "-m", "clingo", str(program), "--outf=2"],
+                             capture_output=True, text=True, timeout=120)
+        data = json.loads(run.stdout)
+        assert data["Result"] == "OPTIMUM FOUND"
+        assert data["Models"]["Costs"][-1] == view["cost"]
+    # the pins file of view 3 rebuilds the same program through `compile`
+    again = tmp_path / "again.lp"
+    assert main(["compile", argv[1], argv[2], "--views", argv[4], "--view", "3",
+                 "--pins", str(keep / "view-3.pins.json"), "-o", str(again), "-q"]) == 0
+    assert again.read_text() == (keep / "view-3.lp").read_text()

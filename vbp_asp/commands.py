@@ -22,6 +22,7 @@ from vbp_asp.planfile import format_plan, parse_plan
 from vbp_asp.planner import PlanOptions, ViewProgram, expand_modes, plan_task, view_program
 from vbp_asp.report import result_json, table, view_progress
 from vbp_asp.result import ViewResult
+from vbp_asp.solver import SolverOptions, solve
 from vbp_asp.textfile import read_text
 from vbp_asp.validate import validate_plan
 from vbp_asp.views import load_views, single_view
@@ -50,14 +51,14 @@ def run_plan(args: argparse.Namespace) -> int:
         if not args.quiet:
             _err(view_progress(record, len(views.views)))
 
-    def before_view(program: ViewProgram) -> None:
+    def on_program(program: ViewProgram, record: ViewResult) -> None:
         if keep is None:
             return
         stem = keep / f"view-{program.index}"
         write_atomic(f"{stem}.pins.json", json.dumps(offer_to_json(program.offer), indent=2))
-        write_atomic(f"{stem}.lp", program.text(program.mode))
+        write_atomic(f"{stem}.lp", program.text(max(1, record.outcome.stats.horizon)))
 
-    result = plan_task(task, views, options, on_view=on_view, before_view=before_view)
+    result = plan_task(task, views, options, on_view=on_view, on_program=on_program)
     if args.json:
         print(json.dumps(result_json(result), indent=2))
     if result.status.has_plan:
@@ -127,8 +128,16 @@ def run_compile(args: argparse.Namespace) -> int:
     if offer is None and index > 1:
         raise OptionError(f"--view {index} needs --pins (written by 'vbp-asp plan "
                           f"--keep-programs DIR' as DIR/view-{index}.pins.json)")
-    program = view_program(task, views.views[index - 1], offer)
-    text = program.text(mode)
+    program = view_program(task, views.views[index - 1], offer, mode)
+    horizon = args.horizon
+    if horizon is None:
+        outcome = solve(program.filtered.task, mode, pins=program.pins,
+                        options=SolverOptions(timeout=args.timeout))
+        if not outcome.status.has_plan:
+            _err(f"note: the view has no plan ({outcome.status}: {outcome.reason}); "
+                 f"writing it at horizon {max(1, outcome.stats.horizon)}")
+        horizon = max(1, outcome.stats.horizon)
+    text = program.text(horizon)
     if args.output:
         write_atomic(args.output, text)
     else:

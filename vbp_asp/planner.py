@@ -23,9 +23,9 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from vbp_asp.errors import OptionError
-from vbp_asp.compiler import compile_program_text
 from vbp_asp.filter import FilterResult, filter_task
 from vbp_asp.invariants import analyse_goal
+from vbp_asp.pipeline import program_text
 from vbp_asp.modify import (ActionOffer, count_pinned, initial_offer, modify, pins_for_view,
                             restrict_task)
 from vbp_asp.result import PlanResult, SolveOutcome, Status, ViewResult
@@ -52,9 +52,9 @@ class ViewProgram:
     filtered: FilterResult
     pins: Pins
 
-    def text(self, mode: str | None = None) -> str:
-        """The view's self-contained ASP program (the clingo pipeline)."""
-        return compile_program_text(self.filtered.task, self.pins, mode or self.mode)
+    def text(self, horizon: int, mode: str | None = None) -> str:
+        """The view's self-contained ASP program at ``horizon`` (the clingo pipeline)."""
+        return program_text(self.filtered.task, self.pins, mode or self.mode, horizon)
 
 
 def view_program(task: Task, view: View, offer: ActionOffer | None = None,
@@ -96,13 +96,13 @@ def plan_task(
     views: ViewSpec | None = None,
     options: PlanOptions = PlanOptions(),
     on_view: ViewCallback | None = None,
-    before_view: Callable[[ViewProgram], None] | None = None,
+    on_program: Callable[[ViewProgram, ViewResult], None] | None = None,
 ) -> PlanResult:
     """Plan ``task`` view by view; statuses are values, never exceptions for outcomes.
 
     ``on_view`` gets each view's record as soon as it is solved (the abstract
-    plan is ready first); ``before_view`` gets each view's program before it is
-    solved (``--keep-programs``).
+    plan is ready first); ``on_program`` gets each view's program with its
+    record after it is solved (``--keep-programs``).
     """
     started = time.monotonic()
     spec = views if views is not None else single_view(task)
@@ -115,8 +115,6 @@ def plan_task(
     for view, mode in zip(spec.views, modes):
         view_started = time.monotonic()
         program = view_program(task, view, offer, mode)
-        if before_view is not None:
-            before_view(program)
         filtered, pins = program.filtered, program.pins
         outcome = _solve_view(filtered.task, view, mode, pins, options, deadline)
         record = ViewResult(
@@ -132,6 +130,8 @@ def plan_task(
         records.append(record)
         if on_view is not None:
             on_view(record)
+        if on_program is not None:
+            on_program(program, record)
         if not outcome.status.has_plan:
             return _no_plan(task, view, len(spec.views), outcome, records, started)
         offer = modify(task, offer, filtered, outcome.plan)
