@@ -15,6 +15,7 @@
 #defined init/1.   #defined static/1.  #defined type/2.   #defined fvalue/2.
 #defined goal/1.   #defined ngoal/1.   #defined poss/1.   #defined pre/2.
 #defined npre/2.   #defined add/2.     #defined del/2.    #defined cost/2.
+#defined inactive/1.
 
 reach(F) :- init(F).
 reach(F) :- poss(A), add(A,F).

@@ -9,7 +9,8 @@
 %   holds(F,t)    fluent F is true after step t (only reachable fluents occur)
 %   deleted(F,t)  some action occurring at step t deletes F
 %   added(F,t)    some action occurring at step t adds F
-%   used(t)       some action occurs at step t
+%   used(t)       some action occurs at step t (forbidden if the external
+%                 inactive(t) is true)
 % Minimizes the summed cost of all occurring actions (zero-cost actions add nothing).
 
 #program step(t).
@@ -24,6 +25,11 @@ holds(F,t) :- added(F,t).
 holds(F,t) :- holds(F,t-1), not deleted(F,t).
 
 used(t) :- occurs(_,t).
+
+% Steps beyond the horizon being solved are switched off by the driver when it
+% solves a smaller horizon than the grounded one (false by default, incmode).
+#external inactive(t).
+:- used(t), inactive(t).
 
 % Empty steps only at the end of a plan (if step t-1 is empty, so is step t).
 % Sound symmetry breaking: dropping empty steps never changes a plan, and with it

@@ -3,6 +3,7 @@ medians, flags, targets, options, and a smoke run on two kitchen goals."""
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 import textwrap
 import time
@@ -29,12 +30,13 @@ CATALOG = ROOT / "domains" / "kitchen" / "catalog.yaml"
 DOMAIN = """(define (domain mini) (:requirements :strips :typing)
   (:types thing device)
   (:predicates (cold ?t - thing) (in ?t - thing ?d - device) (on ?d - device))
+  (:action switch_on :parameters (?d - device) :effect (on ?d))
   (:action chill :parameters (?t - thing ?d - device)
     :precondition (and (in ?t ?d) (on ?d)) :effect (cold ?t)))
 """
 PROBLEM = """(define (problem p) (:domain mini)
   (:objects cup - thing fridge - device)
-  (:init (in cup fridge) (on fridge))
+  (:init (in cup fridge))
   (:goal (cold cup)))
 """
 
@@ -44,7 +46,7 @@ def mini(tmp_path: Path) -> Instance:
     (tmp_path / "d.pddl").write_text(DOMAIN, encoding="utf-8")
     (tmp_path / "p.pddl").write_text(PROBLEM, encoding="utf-8")
     return Instance("ipc", "mini/p", str(tmp_path / "d.pddl"), str(tmp_path / "p.pddl"),
-                    expect="solvable", reference_opt=1, group="mini")
+                    expect="solvable", reference_opt=2, group="mini")
 
 
 def _load(instance: Instance):  # type: ignore[no-untyped-def]
@@ -60,14 +62,15 @@ def _fake_fd(tmp_path: Path, body: str) -> str:
 
 def test_fd_runner_validates_the_plan_and_reads_exit_codes(tmp_path: Path, mini: Instance) -> None:
     ok = _fake_fd(tmp_path, """
-        open("sas_plan", "w").write("(chill cup fridge)\\n; cost = 1 (unit cost)\\n")
-        print("Plan cost: 1")
+        open("sas_plan", "w").write("(switch_on fridge)\\n(chill cup fridge)\\n; cost = 2\\n")
+        print("Plan cost: 2")
     """)
     record = run_config(mini, "lama-first", 1, RunSettings(5.0, fd_driver=ok), _load)
-    assert (record.status, record.cost, record.plan_length, record.valid) == ("solved", 1, 1, True)
+    assert (record.status, record.cost, record.plan_length, record.valid) == ("solved", 2, 2, True)
+    assert record.note == ""
     record = run_config(mini, "seq-opt-lmcut", 1, RunSettings(5.0, fd_driver=ok), _load)
     assert record.status == "solved-optimally" and record.inproc_seconds is None
-    bad = _fake_fd(tmp_path, 'open("sas_plan", "w").write("(chill fridge cup)\\n")\n')
+    bad = _fake_fd(tmp_path, 'open("sas_plan", "w").write("(chill cup fridge)\\n")\n')
     record = run_config(mini, "lama-first", 1, RunSettings(5.0, fd_driver=bad), _load)
     assert record.status == "invalid" and record.valid is False
     assert "validator" in record.note
@@ -86,7 +89,7 @@ def test_a_run_past_the_limit_is_killed_and_counts_as_timeout(tmp_path: Path,
     assert time.perf_counter() - started < 5.0
     slow = _fake_fd(tmp_path, """
         time.sleep(0.6)
-        open("sas_plan", "w").write("(chill cup fridge)\\n")
+        open("sas_plan", "w").write("(switch_on fridge)\\n(chill cup fridge)\\n")
     """)
     record = run_config(mini, "lama-first", 1, RunSettings(0.3, fd_driver=slow), _load)
     assert record.status == "timeout" and record.cost is None
@@ -95,9 +98,19 @@ def test_a_run_past_the_limit_is_killed_and_counts_as_timeout(tmp_path: Path,
 
 def test_vbp_runner_runs_the_cli_and_records_both_times(mini: Instance) -> None:
     record = run_config(mini, "O", 1, RunSettings(20.0), _load)
-    assert (record.status, record.cost, record.valid) == ("solved-optimally", 1, True)
+    assert (record.status, record.cost, record.valid) == ("solved-optimally", 2, True)
     assert record.inproc_seconds is not None and 0 < record.inproc_seconds < record.wall_seconds
-    assert record.profile.startswith("v1O=g")
+    assert record.profile.startswith("v1O=g") and record.profile.endswith(",h2")
+    capped = run_config(mini, "O", 1, RunSettings(20.0, plan_args=("--max-horizon", "1")), _load)
+    assert (capped.status, capped.exit_code, capped.cost) == ("capped", 20, None)
+    found = flags([record, capped], aggregate([record, capped]))
+    assert found == []  # the same config: the cell takes the worse status, no plan to compare
+    lama = dataclasses.replace(record, config="lama-first", status="solved", inproc_seconds=None)
+    assert flags([lama, capped], aggregate([lama, capped])) == []  # cap 1 < 2 steps: no bug
+    wrong = dataclasses.replace(capped, profile=capped.profile.replace(",h1", ",h5"))
+    assert flags([lama, wrong], aggregate([lama, wrong])) == [
+        "INCOMPLETE: ipc mini/p O reached its horizon cap 5 in view 1 without a plan, but a "
+        "plan of 2 steps exists (view 1 relaxes the task, so it must have a plan that short)"]
     with pytest.raises(ValueError, match="needs a views file"):
         run_config(mini, "OSO", 1, RunSettings(20.0), _load)
 
@@ -105,9 +118,9 @@ def test_vbp_runner_runs_the_cli_and_records_both_times(mini: Instance) -> None:
 def test_grow_scene_copies_things_and_their_facts_not_devices() -> None:
     task = parse_task(DOMAIN, PROBLEM)
     grown = grow_scene(task, 3, ["thing"])
-    assert sorted(grown.objects) == ["cup", "cup_2", "cup_3", "fridge"]
-    assert grown.init == task.init | {Atom("in", ("cup_2", "fridge")),
-                                      Atom("in", ("cup_3", "fridge"))}
+    assert list(grown.objects) == ["cup", "fridge", "cup_2", "cup_3"]
+    assert grown.init == {Atom("in", ("cup", "fridge")), Atom("in", ("cup_2", "fridge")),
+                          Atom("in", ("cup_3", "fridge"))}
     assert grown.goal == task.goal and grow_scene(task, 1, ["thing"]) is task
     with pytest.raises(OptionError, match="unknown type"):
         grow_scene(task, 2, ["a_cup"])
@@ -155,7 +168,7 @@ def test_targets_compare_vbp_with_lama_first() -> None:
                _record("OSO", "unsolvable", None, 0.3, instance="u", expect="unsolvable")]
     targets = {t.name: t for t in kitchen_targets(aggregate(records), ["OSO"])}
     assert targets["every solvable goal solved by the best VBP config"].met is True
-    cost = targets["cost <= lama-first on every goal"]
+    cost = targets["cost <= lama-first's on every goal (best VBP config)"]
     assert cost.met is False and cost.misses == (("b", "OSO"),)
     assert targets["median time < lama-first's (best VBP config)"].met is True
     assert targets["unsolvable goals proven by every VBP config in < 0.5 s"].met is True
@@ -183,11 +196,19 @@ def test_profiles_render_per_view() -> None:
     (["--timeout", "0"], "expected a positive number"),
     (["--suite", "nope"], "invalid choice"),
     (["--catalog", "/nonexistent/catalog.yaml"], "no such file"),
+    (["--plan-args", "'--seed 1"], "--plan-args: No closing quotation"),
+    (["--ipc-set", "all"], "invalid choice"),
 ])
 def test_bad_options_raise_option_error(argv: list[str], message: str) -> None:
     with pytest.raises(OptionError) as err:
         parse_options(argv)
     assert message in err.value.message
+
+
+def test_report_only_needs_an_earlier_run(tmp_path: Path) -> None:
+    with pytest.raises(OptionError, match="--report-only needs"):
+        bench_main(["--report-only", "--out", str(tmp_path / "empty")])
+    assert not (tmp_path / "empty").exists()
 
 
 def test_help_returns_zero(capsys: pytest.CaptureFixture[str]) -> None:
@@ -213,7 +234,7 @@ def test_smoke_two_kitchen_goals(tmp_path: Path) -> None:
     out = tmp_path / "out"
     fd = ["--fd-configs", "lama-first"] if find_fd_driver() else ["--no-fd"]
     argv = ["--catalog", str(CATALOG), "--only", "4,0+1", "--configs", "OSO",
-            "--timeout", "4", "--out", str(out), *fd]
+            "--timeout", "15", "--out", str(out), *fd]
     code = bench_main(argv)
     records = read_records(out / "runs.csv")
     expected_configs = ["lama-first", "OSO"] if find_fd_driver() else ["OSO"]

@@ -26,7 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 CATALOG = ROOT / "domains" / "kitchen" / "catalog.yaml"
 PAPER_IDS = ["4", "1", "2", "0", "5", "3", "1+5", "0+2", "1+2", "2+5", "0+5", "1+3", "2+3",
              "0+3", "3+5", "0+1"]
-TIMEOUT = 60.0
+TIMEOUT = 30.0
 
 
 @cache

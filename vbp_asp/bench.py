@@ -155,7 +155,7 @@ def main(argv: Sequence[str]) -> int:
     if options is None:  # --help
         return 0
     out = Path(options.out)
-    out.mkdir(parents=True, exist_ok=True)
+    progress: Progress = (lambda text: None) if options.quiet else _stderr
     if options.report_only:
         csv_path, meta_path = out / "runs.csv", out / "meta.json"
         if not csv_path.is_file() or not meta_path.is_file():
@@ -166,13 +166,14 @@ def main(argv: Sequence[str]) -> int:
     else:
         if not options.fd_configs and options.fd_wanted:
             _stderr("note: Fast Downward (up-fast-downward) is not installed: FD runs skipped")
+        out.mkdir(parents=True, exist_ok=True)
         suites = build_suites(options)
         meta = machine_meta(options, "vbp-asp bench " + shlex.join(args))
         (out / "meta.json").write_text(json.dumps(meta, indent=2), encoding="utf-8")
-        records = run_all(options, suites)
+        records = run_all(options, suites, progress)
         meta["load_after"] = load_average()
         (out / "meta.json").write_text(json.dumps(meta, indent=2), encoding="utf-8")
-    found = write_report(options, records, meta)
+    found = write_report(options, records, meta, progress)
     for flag in found:
         _stderr(f"FLAG: {flag}")
     return 1 if found else 0

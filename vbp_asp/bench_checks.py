@@ -14,12 +14,13 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
-from vbp_asp.bench_model import RunRecord, is_fd, uses_views
+from vbp_asp.bench_model import RunRecord, uses_views
 from vbp_asp.bench_stats import (Cell, CellKey, median_or_none, number, ordered, parse_profile,
                                  seconds_text)
 
 LAMA, LMCUT = "lama-first", "seq-opt-lmcut"
 UNSOLVABLE_SECONDS = 0.5
+_NONE = Cell("timeout", None, 0.0, None, 0, "", "", None)  # a run that never happened
 
 
 @dataclass(frozen=True)
@@ -67,6 +68,8 @@ def _instance_flags(suite: str, inst: str, row: dict[str, Cell]) -> list[str]:
                          f"{number(opt_cell.cost or 0)}, reference optimum {reference}")
     best_known = min((c for c in (optimum, reference) if c is not None), default=None)
     solved_by = [config for config, cell in row.items() if cell.has_plan]
+    shortest = min((c.plan_length for c in row.values()
+                    if c.has_plan and c.plan_length is not None), default=None)
     for config, cell in row.items():
         if cell.has_plan and best_known is not None and cell.cost is not None \
                 and cell.cost < best_known:
@@ -76,8 +79,6 @@ def _instance_flags(suite: str, inst: str, row: dict[str, Cell]) -> list[str]:
             found.append(f"WRONG UNSOLVABLE: {where} {config} proved unsolvable, but it is "
                          f"expected solvable" + (f" and {', '.join(solved_by)} solved it"
                                                  if solved_by else ""))
-        shortest = min((c.plan_length for c in row.values()
-                        if c.has_plan and c.plan_length is not None), default=None)
         capped = _capped_view_one(cell)
         if capped is not None and shortest is not None and shortest < capped:
             found.append(f"INCOMPLETE: {where} {config} reached its horizon cap {capped} in "
@@ -110,8 +111,10 @@ def kitchen_targets(cells: dict[CellKey, Cell], configs: Sequence[str]) -> list[
         targets.append(_cost_target(kitchen, vbp, solvable, lama))
         targets.append(_time_target(kitchen, vbp, solvable, lama))
     else:
-        targets.append(Target("cost <= lama-first on every goal", None, "lama-first not run"))
-        targets.append(Target("median time < lama-first's", None, "lama-first not run"))
+        targets.append(Target("cost <= lama-first's on every goal (best VBP config)", None,
+                              "lama-first not run"))
+        targets.append(Target("median time < lama-first's (best VBP config)", None,
+                              "lama-first not run"))
     targets.append(_unsolvable_target(kitchen, vbp, unsolvable))
     return targets
 
@@ -139,68 +142,89 @@ def _expect(kitchen: dict[tuple[str, str], Cell], goal: str) -> str:
     return next(cell.expect for (g, _), cell in kitchen.items() if g == goal)
 
 
+def _cost_ok(cell: Cell | None, base: Cell | None) -> bool:
+    """A plan no costlier than lama-first's (true when lama-first found none)."""
+    if base is None or not base.has_plan:
+        return True
+    return cell is not None and cell.has_plan and (cell.cost or 0) <= (base.cost or 0)
+
+
 def best_vbp(kitchen: dict[tuple[str, str], Cell], vbp: Sequence[str],
              solvable: Sequence[str]) -> str | None:
-    """The VBP config solving most solvable goals, then with the lowest median time."""
-    def score(config: str) -> tuple[int, float]:
+    """The VBP config solving most solvable goals, then with most costs <= lama-first's,
+    then with the lowest median time; every target is judged on it."""
+    def score(config: str) -> tuple[int, int, float]:
         cells = [kitchen.get((g, config)) for g in solvable]
         solved = sum(1 for c in cells if c is not None and c.has_plan)
+        cheap = sum(1 for g in solvable if _cost_ok(kitchen.get((g, config)),
+                                                    kitchen.get((g, LAMA))))
         median = median_or_none([c.time_or_inf for c in cells if c is not None])
-        return (-solved, median if median is not None else float("inf"))
+        return (-solved, -cheap, median if median is not None else float("inf"))
     return min(vbp, key=score) if vbp else None
 
 
 def _solved_target(kitchen: dict[tuple[str, str], Cell], vbp: Sequence[str],
                    solvable: Sequence[str]) -> Target:
+    """Judged on the best VBP config; ``misses`` lists every config's unsolved goals."""
     name = "every solvable goal solved by the best VBP config"
     best = best_vbp(kitchen, vbp, solvable)
     if best is None:
         return Target(name, None, "no VBP config run")
-    missed = tuple((g, best) for g in solvable
-                   if not (kitchen.get((g, best)) or _NONE).has_plan)
+    misses = tuple((g, c) for c in vbp for g in solvable
+                   if (g, c) in kitchen and not kitchen[(g, c)].has_plan)
     counts = ", ".join(f"{c} {sum(1 for g in solvable if (kitchen.get((g, c)) or _NONE).has_plan)}"
                        f"/{len(solvable)}" for c in vbp)
-    return Target(name, not missed, f"best: {best}; solved per config: {counts}", missed)
+    met = all((kitchen.get((g, best)) or _NONE).has_plan for g in solvable)
+    return Target(name, met, f"best {best}; solved per config: {counts}", misses)
 
 
 def _cost_target(kitchen: dict[tuple[str, str], Cell], vbp: Sequence[str],
                  solvable: Sequence[str], lama: dict[str, Cell | None]) -> Target:
-    misses, details = [], []
+    """Judged on the best VBP config; every config's violations are listed."""
+    name = "cost <= lama-first's on every goal (best VBP config)"
+    best = best_vbp(kitchen, vbp, solvable)
+    if best is None:
+        return Target(name, None, "no VBP config run")
+    details: list[str] = []
+    misses: list[tuple[str, str]] = []
+    met = True
     for config in vbp:
-        bad = []
-        for g in solvable:
-            cell, base = kitchen.get((g, config)), lama.get(g)
-            if cell is None or base is None or not base.has_plan:
-                continue
-            if not cell.has_plan or (cell.cost or 0) > (base.cost or 0):
-                bad.append(g)
-                misses.append((g, config))
-        details.append(f"{config}: " + ("ok" if not bad else "above or unsolved on " + ", ".join(bad)))
-    return Target("cost <= lama-first on every goal", not misses, "; ".join(details), tuple(misses))
+        bad = [g for g in solvable
+               if (g, config) in kitchen and not _cost_ok(kitchen[(g, config)], lama.get(g))]
+        details.append(f"{config}: " + ("ok" if not bad else "above or unsolved on "
+                                        + ", ".join(bad)))
+        misses.extend((g, config) for g in bad)
+        met = met and (config != best or not bad)
+    return Target(name, met, f"best {best}; " + "; ".join(details), tuple(misses))
 
 
 def _time_target(kitchen: dict[tuple[str, str], Cell], vbp: Sequence[str],
                  solvable: Sequence[str], lama: dict[str, Cell | None]) -> Target:
-    """Judged on the best VBP config; the median of every config is in the detail."""
+    """Judged on the best VBP config; the goals slower than lama-first are listed for
+    every config whose median misses."""
     name = "median time < lama-first's (best VBP config)"
     base = median_or_none([c.time_or_inf for g in solvable if (c := lama.get(g)) is not None])
     best = best_vbp(kitchen, vbp, solvable)
     if best is None or base is None:
         return Target(name, None, "no VBP config or no lama-first run")
-    details, best_median = [], None
+    details: list[str] = []
+    misses: list[tuple[str, str]] = []
+    met = False
     for config in vbp:
         median = median_or_none([c.time_or_inf for g in solvable
                                  if (c := kitchen.get((g, config))) is not None])
         details.append(f"{config} {seconds_text(median)} s")
+        ok = median is not None and median < base
         if config == best:
-            best_median = median
-    met = best_median is not None and best_median < base
-    misses = tuple((g, best) for g in solvable
-                   if (c := kitchen.get((g, best))) is not None and (lc := lama.get(g)) is not None
-                   and c.time_or_inf >= lc.time_or_inf)
+            met = ok
+        if not ok:
+            misses.extend((g, config) for g in solvable
+                          if (c := kitchen.get((g, config))) is not None
+                          and (lc := lama.get(g)) is not None
+                          and c.time_or_inf >= lc.time_or_inf)
     detail = (f"best {best}; median wall time over solvable goals: lama-first "
               f"{seconds_text(base)} s; " + ", ".join(details))
-    return Target(name, met, detail, () if met else misses)
+    return Target(name, met, detail, tuple(misses))
 
 
 def _unsolvable_target(kitchen: dict[tuple[str, str], Cell], vbp: Sequence[str],
@@ -222,8 +246,3 @@ def _unsolvable_target(kitchen: dict[tuple[str, str], Cell], vbp: Sequence[str],
     return Target(name, not misses, "; ".join(details), tuple(misses))
 
 
-_NONE = Cell("timeout", None, 0.0, None, 0, "", "", None)
-
-
-def fd_configs(configs: Iterable[str]) -> list[str]:
-    return [c for c in configs if is_fd(c)]

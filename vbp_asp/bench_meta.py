@@ -9,17 +9,20 @@ from __future__ import annotations
 
 import argparse
 import datetime
+import hashlib
 import importlib.metadata
 import os
 import platform
 import shlex
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from vbp_asp.bench_model import FD_CONFIGS, VBP_CONFIGS, is_fd
 from vbp_asp.bench_runners import fd_version, find_fd_driver
 from vbp_asp.bench_suites import IPC_SETS, check_file, default_catalog, default_ipc_dir
 from vbp_asp.errors import OptionError
+from vbp_asp.resources import encodings_dir
 
 SUITES = ("kitchen", "ipc", "scaling")
 SCALE_CONFIGS = ("OSO", "SSO", "S", "lama-first")
@@ -49,6 +52,7 @@ class BenchOptions:
     scale_configs: tuple[str, ...] = SCALE_CONFIGS
     plan_args: tuple[str, ...] = field(default=())
     report_only: bool = False
+    quiet: bool = False
 
     @property
     def all_configs(self) -> tuple[str, ...]:
@@ -89,31 +93,39 @@ def _count(text: str) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="vbp-asp bench", description="vbp-asp and Fast Downward side by side.")
-    p.add_argument("--suite", default="kitchen", choices=(*SUITES, "all"))
+    p.add_argument("--suite", default="kitchen", choices=(*SUITES, "all"),
+                   help="kitchen catalog (Table II), IPC instances, grown kitchen scenes, or all "
+                        "(default kitchen)")
     p.add_argument("--catalog", default=None, help="goal catalog (default: domains/kitchen)")
     p.add_argument("--configs", default=",".join(VBP_CONFIGS),
                    help="vbp-asp mode strings; one letter = single view (no VBP), one letter "
                         f"per view = VBP (default {','.join(VBP_CONFIGS)})")
     p.add_argument("--fd", dest="fd", action="store_true", default=True,
                    help="also run Fast Downward (default; skipped if not installed)")
-    p.add_argument("--no-fd", dest="fd", action="store_false")
-    p.add_argument("--fd-configs", default=",".join(FD_CONFIGS))
+    p.add_argument("--no-fd", dest="fd", action="store_false", help="vbp-asp only")
+    p.add_argument("--fd-configs", default=",".join(FD_CONFIGS),
+                   help=f"Fast Downward configurations (default {','.join(FD_CONFIGS)})")
     p.add_argument("--timeout", type=_number, default=20.0, help="seconds per run (default 20)")
     p.add_argument("--repeat", type=_count, default=1, help="repetitions (medians reported)")
     p.add_argument("--only", default="", help="comma-separated goal ids / IPC keys or domains")
     p.add_argument("--out", default="bench-out", help="output folder (default bench-out)")
     p.add_argument("--ipc-dir", default=None, help="folder with reference.csv "
                                                    "(default ../shared/benchmarks)")
-    p.add_argument("--ipc-set", default="regression", choices=(*IPC_SETS, "both"))
-    p.add_argument("--scale-goals", default=",".join(SCALE_GOALS))
-    p.add_argument("--scale-max", type=_count, default=4, help="largest copy count k")
+    p.add_argument("--ipc-set", default="regression", choices=(*IPC_SETS, "both"),
+                   help="rows of reference.csv to run (default regression)")
+    p.add_argument("--scale-goals", default=",".join(SCALE_GOALS),
+                   help=f"catalog goals of the scaling suite (default {','.join(SCALE_GOALS)})")
+    p.add_argument("--scale-max", type=_count, default=4,
+                   help="largest scene copy count k (default 4)")
     p.add_argument("--scale-types", default=",".join(SCALE_TYPES),
                    help="object types copied when the scene grows")
-    p.add_argument("--scale-configs", default=",".join(SCALE_CONFIGS))
+    p.add_argument("--scale-configs", default=",".join(SCALE_CONFIGS),
+                   help=f"configurations of the scaling suite (default {','.join(SCALE_CONFIGS)})")
     p.add_argument("--plan-args", default="", metavar="'ARGS'",
                    help="extra options for every 'vbp-asp plan' run")
     p.add_argument("--report-only", action="store_true",
                    help="rebuild report.md and plots from OUT/runs.csv")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress lines on stderr")
     return p
 
 
@@ -152,6 +164,10 @@ def parse_options(argv: Sequence[str]) -> BenchOptions | None:
     if "ipc" in suites and not os.path.isfile(os.path.join(ipc_dir, "reference.csv")):
         raise OptionError(f"no reference.csv in '{ipc_dir or '../shared/benchmarks'}' "
                           f"(use --ipc-dir)")
+    try:
+        plan_args = tuple(shlex.split(args.plan_args))
+    except ValueError as exc:
+        raise OptionError(f"--plan-args: {exc}") from None
     return BenchOptions(
         suites=suites, catalog=catalog or "", configs=configs,
         fd_configs=fd_names if driver else (), fd_wanted=args.fd, fd_driver=driver,
@@ -159,7 +175,8 @@ def parse_options(argv: Sequence[str]) -> BenchOptions | None:
         ipc_dir=ipc_dir, ipc_sets=IPC_SETS if args.ipc_set == "both" else (args.ipc_set,),
         scale_goals=_split(args.scale_goals), scale_max=args.scale_max,
         scale_types=_split(args.scale_types), scale_configs=scale_configs,
-        plan_args=tuple(shlex.split(args.plan_args)), report_only=args.report_only)
+        plan_args=plan_args, report_only=args.report_only,
+        quiet=args.quiet)
 
 
 def _cpu_model() -> str:
@@ -191,6 +208,21 @@ def _version(package: str) -> str:
         return "not installed"
 
 
+def source_fingerprint() -> str:
+    """SHA-256 (12 hex digits) of the planner's sources and encodings, benchmark excluded.
+
+    Ties a report to the exact code it measured even in an uncommitted tree.
+    """
+    root = Path(__file__).resolve().parent
+    files = sorted(p for p in root.rglob("*.py") if not p.name.startswith("bench"))
+    files += sorted(encodings_dir().glob("*.lp"))
+    digest = hashlib.sha256()
+    for path in files:
+        digest.update(path.name.encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:12]
+
+
 def load_average() -> str:
     """The 1/5/15-minute load averages (other work on the machine skews the times)."""
     try:
@@ -206,7 +238,8 @@ def machine_meta(options: BenchOptions, command: str) -> dict[str, object]:
     import vbp_asp
 
     versions = {"python": platform.python_version(), "clingo": clingo.__version__,
-                "vbp-asp": vbp_asp.__version__, "up-fast-downward": _version("up-fast-downward")}
+                "vbp-asp": f"{vbp_asp.__version__} (sources {source_fingerprint()})",
+                "up-fast-downward": _version("up-fast-downward")}
     if options.fd_driver:
         versions["Fast Downward"] = fd_version(options.fd_driver).removeprefix("Fast Downward ")
     return {

@@ -49,7 +49,7 @@ def time_per_instance(cells: Mapping[CellKey, Cell], suite: str, configs: Sequen
     columns = _columns(cells, suite, configs)
     if plt is None or not instances or not columns:
         return False
-    fig, ax = plt.subplots(figsize=(max(6.0, 0.55 * len(instances) + 2), 4.5))
+    fig, ax = plt.subplots(figsize=(min(16.0, max(6.0, 0.55 * len(instances) + 2)), 4.5))
     width = 0.8 / len(columns)
     for n, config in enumerate(columns):
         xs, ys, xs_missing = [], [], []
@@ -69,7 +69,10 @@ def time_per_instance(cells: Mapping[CellKey, Cell], suite: str, configs: Sequen
             ax.plot(xs_missing, [limit] * len(xs_missing), marker, markersize=6,
                     markerfacecolor="none", color=line.get_color())
     ax.axhline(limit, color="gray", linewidth=0.8, linestyle="--")
+    for x in range(1, len(instances)):
+        ax.axvline(x - 0.5, color="gray", linewidth=0.4, alpha=0.4)
     ax.set_yscale("log")
+    ax.set_xlim(-0.5, len(instances) - 0.5)
     ax.set_xticks(range(len(instances)))
     ax.set_xticklabels(instances, rotation=45 if len(instances) > 8 else 0, ha="right"
                        if len(instances) > 8 else "center", fontsize=8)

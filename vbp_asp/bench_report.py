@@ -16,7 +16,8 @@ from vbp_asp.bench_checks import (LAMA, LMCUT, Target, flags, kitchen_targets,
                                   optimal_cost_target)
 from vbp_asp.bench_model import RunRecord, is_fd
 from vbp_asp.bench_stats import (Cell, CellKey, aggregate, cost_ratio, cost_text, median_or_none,
-                                 ordered, profile_text, ratio_text, time_ratio, time_text)
+                                 ordered, profile_text, ratio_text, seconds_text, time_ratio,
+                                 time_text)
 
 _FD_LABEL = {LAMA: "FD S (lama-first)", LMCUT: "FD O (seq-opt-lmcut)"}
 
@@ -87,10 +88,42 @@ def kitchen_md(cells: Mapping[CellKey, Cell], configs: Sequence[str],
                 md_table(["goal", *vbp],
                          [[g, *[time_text(r.get(c), inproc=True) for c in vbp]]
                           for g, r in rows.items()])]
+    out += ["", summary_md(rows, columns)]
     for base in (LAMA, LMCUT):
         if base in columns and vbp:
             out += ["", ratios_md(rows, vbp, base)]
     return "\n".join(out)
+
+
+def summary_md(rows: Mapping[str, Mapping[str, Cell]], columns: Sequence[str]) -> str:
+    """Per configuration: goals answered as expected, costs vs lama-first, median times.
+
+    Median wall time is over the goals expected solvable, a goal without a plan
+    counting as infinitely slow (so a median of ``inf`` means half were not solved).
+    """
+    body = []
+    solvable = [g for g, r in rows.items() if next(iter(r.values())).expect == "solvable"]
+    unsolvable = [g for g in rows if g not in solvable]
+    for config in columns:
+        cells = {g: r.get(config) for g, r in rows.items()}
+        solved = sum(1 for g in solvable if (c := cells[g]) is not None and c.has_plan)
+        proven = sum(1 for g in unsolvable if (c := cells[g]) is not None
+                     and c.status == "unsolvable")
+        cheaper = [cost_ratio(cells[g], rows[g].get(LAMA)) for g in solvable]
+        at_most = sum(1 for k in cheaper if k is not None and k <= 1.0)
+        known = sum(1 for k in cheaper if k is not None)
+        wall = median_or_none([c.time_or_inf for g in solvable if (c := cells[g]) is not None])
+        inproc = median_or_none([c.inproc for g in solvable if (c := cells[g]) is not None
+                                 and c.has_plan])
+        body.append([label(config), f"{solved}/{len(solvable)}",
+                     f"{proven}/{len(unsolvable)}" if unsolvable else "-",
+                     f"{at_most}/{known}" if LAMA in columns else "-",
+                     seconds_text(wall), seconds_text(inproc)])
+    return "\n".join(["### Summary per configuration", "",
+                      md_table(["config", "solved", "proven unsolvable",
+                                "cost <= lama-first (where both solved)",
+                                "median wall s (unsolved = inf)",
+                                "median in-process s (solved goals)"], body)])
 
 
 def ratios_md(rows: Mapping[str, Mapping[str, Cell]], vbp: Sequence[str], base: str) -> str:
@@ -132,19 +165,24 @@ def targets_md(targets: Sequence[Target]) -> str:
 
 def profile_md(cells: Mapping[CellKey, Cell], targets: Sequence[Target],
                suite: str = "kitchen") -> str:
-    """Grounding vs solving per view for every (goal, config) behind a missed target."""
+    """Grounding vs solving per view for every (goal, config) behind a missed target,
+    grouped by configuration."""
     pairs = ordered(m for t in targets if t.met is not True for m in t.misses)
+    configs = ordered(config for _, config in pairs)
     rows = []
-    for goal, config in pairs:
-        cell = cells.get((suite, goal, config))
-        if cell is None or not cell.profile:
-            continue
-        inproc = "-" if cell.inproc is None else f"{cell.inproc:.3f}"
-        rows.append([goal, config, cell.status, f"{cell.wall:.3f}", inproc,
-                     profile_text(cell.profile)])
+    for config in configs:
+        for goal, _ in (p for p in pairs if p[1] == config):
+            cell = cells.get((suite, goal, config))
+            if cell is None or not cell.profile:
+                continue
+            inproc = "-" if cell.inproc is None else f"{cell.inproc:.3f}"
+            rows.append([goal, config, cell.status, f"{cell.wall:.3f}", inproc,
+                         profile_text(cell.profile)])
     if not rows:
         return ""
     return "\n".join(["### Profile of the runs behind missed targets", "",
+                      "Per view: grounding and solving seconds, ground rules, last horizon "
+                      "(`h`). A run stopped by the limit shows where the time went.", "",
                       md_table(["goal", "config", "status", "wall s", "in-process s",
                                 "per view"], rows)])
 

@@ -22,7 +22,7 @@ from vbp_asp.planner import PlanOptions, plan_task
 from vbp_asp.result import PlanResult
 from vbp_asp.task import Literal, Task
 from vbp_asp.textfile import read_text
-from vbp_asp.views import ViewSpec, load_views
+from vbp_asp.views import ViewSpec, compose_yaml, load_views
 
 EXPECTATIONS = ("solvable", "unsolvable")
 _ENTRY_KEYS = {"id", "description", "goal", "combine", "expect"}
@@ -80,12 +80,7 @@ def load_catalog(path: str | os.PathLike[str]) -> Catalog:
     """Load and check a catalog file and the domain, scene and views it names."""
     path = str(path)
     text = read_text(path)
-    try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        pos = SourcePos(path, mark.line + 1, mark.column + 1) if mark else SourcePos(path, 1, 1)
-        raise CatalogError(f"YAML syntax error: {exc.problem or exc.context}", pos) from None
+    root = compose_yaml(text, path, CatalogError, "YAML syntax error")
     if root is None:
         raise CatalogError("empty catalog file", SourcePos(path, 1, 1))
     top = _mapping(path, root, "the catalog")
@@ -122,6 +117,7 @@ def _entries(path: str, node: yaml.Node, scene: Task) -> Iterator[CatalogEntry]:
         entry_id = _scalar(path, fields["id"][1], "'id'")
         if entry_id in known:
             raise CatalogError(f"duplicate goal id '{entry_id}'", _pos(path, fields["id"][1]))
+        _check_file_name(path, fields["id"][1], entry_id, known)
         if ("goal" in fields) == ("combine" in fields):
             raise CatalogError(f"entry '{entry_id}' needs exactly one of 'goal' and 'combine'",
                                _pos(path, item))
@@ -194,5 +190,27 @@ def run_catalog(catalog: Catalog, options: PlanOptions,
 
 def export_file_name(entry: CatalogEntry) -> str:
     """File name of an exported entry: ``<id>.pddl`` (``+`` kept)."""
-    safe = "".join(c if c.isalnum() or c in "+-_." else "_" for c in entry.id)
+    return _file_name(entry.id)
+
+
+#: Longest goal id: its export file name must fit every file system (255 bytes).
+MAX_ID_LENGTH = 200
+
+
+def _file_name(entry_id: str) -> str:
+    safe = "".join(c if c.isascii() and (c.isalnum() or c in "+-_.") else "_" for c in entry_id)
     return f"{safe}.pddl"
+
+
+def _check_file_name(path: str, node: yaml.Node, entry_id: str,
+                     known: dict[str, CatalogEntry]) -> None:
+    """Every id must give its own, writable export file name (checked before anything
+    is written, so ``--export`` never stops half-way on a bad id)."""
+    if len(entry_id) > MAX_ID_LENGTH:
+        raise CatalogError(f"a goal id must have at most {MAX_ID_LENGTH} characters "
+                           f"(this one has {len(entry_id)})", _pos(path, node))
+    name = _file_name(entry_id)
+    for other in known:
+        if _file_name(other) == name:
+            raise CatalogError(f"goal ids '{other}' and '{entry_id}' would both be exported "
+                               f"as '{name}'", _pos(path, node))

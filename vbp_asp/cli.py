@@ -8,11 +8,17 @@ the user except for internal errors, which exit with 40.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import logging
+import os
 import shlex
+import signal
 import sys
-from collections.abc import Sequence
+import threading
+import traceback
+from collections.abc import Iterator, Sequence
+from types import FrameType
 
 from vbp_asp import exitcodes
 from vbp_asp.errors import OptionError, UnsupportedFeatureError, VbpError
@@ -81,7 +87,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     cmd = sub.add_parser("catalog", parents=[common], help="run every goal of a goal catalog")
     cmd.add_argument("catalog")
-    _add_solver_options(cmd, "SSO")
+    _add_solver_options(cmd, "S")
     cmd.add_argument("--only", default="", help="comma-separated goal ids to run")
     cmd.add_argument("--json", action="store_true", help="print the results as JSON")
     cmd.add_argument("--export", default=None, metavar="DIR",
@@ -94,6 +100,10 @@ def build_parser() -> argparse.ArgumentParser:
     cmd.add_argument("--view", type=_positive_int, default=None, help="view number (1-based)")
     cmd.add_argument("--pins", default=None, help="pins file of the view (from --keep-programs)")
     cmd.add_argument("--mode", default="O", help="O (sequential) or S (parallel)")
+    cmd.add_argument("--horizon", type=_positive_int, default=None,
+                     help="horizon of the program (default: the one vbp-asp's solver reaches)")
+    cmd.add_argument("--timeout", type=_positive_float, default=None,
+                     help="time limit for finding the default horizon")
     cmd.add_argument("-o", "--output", default=None, help="output file (default: stdout)")
 
     cmd = sub.add_parser("validate", parents=[common], help="check a plan against a task")
@@ -118,9 +128,61 @@ def _configure_logging(quiet: bool) -> None:
     root.propagate = False
 
 
+def _raise_interrupt(signum: int, frame: FrameType | None) -> None:
+    raise KeyboardInterrupt(signal.Signals(signum).name)
+
+
+@contextlib.contextmanager
+def _sigterm_interrupts() -> Iterator[None]:
+    """While inside: SIGTERM raises KeyboardInterrupt in the main thread, like Ctrl-C,
+    so that ``kill`` stops a run as cleanly as Ctrl-C does (atomic output files are
+    not left half-written). The previous handler is restored on the way out. Off the
+    main thread (where Python cannot install handlers) nothing changes."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the console script; returns the exit code."""
+    """Entry point of the console script; returns the exit code.
+
+    ``argv`` None means the real command line (console script, ``python -m``):
+    after an interruption the process then ends at once with exit code 20,
+    since a clingo search thread may still be running and would make a normal
+    interpreter shutdown abort.
+    """
+    code = _main(argv)
+    if argv is None and code == _INTERRUPTED:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(exitcodes.TIMEOUT)
+    return exitcodes.TIMEOUT if code == _INTERRUPTED else code
+
+
+def _bench(argv: list[str]) -> int:
+    """``vbp-asp bench ARGS``: the benchmark has its own option parser."""
+    from vbp_asp.bench import main as bench_main
+
+    try:
+        return bench_main(argv)
+    except VbpError as exc:
+        print(exc.render(), file=sys.stderr)
+        return exitcodes.INPUT_ERROR
+
+
+#: Internal marker returned by :func:`_main` for an interrupted run.
+_INTERRUPTED = -1
+
+
+def _main(argv: Sequence[str] | None) -> int:
     args_list = list(sys.argv[1:] if argv is None else argv)
+    if args_list[:1] == ["bench"]:
+        return _bench(args_list[1:])
     try:
         args = build_parser().parse_args(args_list)
     except OptionError as exc:
@@ -140,23 +202,41 @@ def main(argv: Sequence[str] | None = None) -> int:
         "bench": commands.run_bench,
     }
     try:
-        if getattr(args, "clingo", ""):
-            args.clingo_args = tuple(shlex.split(args.clingo))
-        else:
-            args.clingo_args = ()
-        return handlers[args.command](args)
+        args.clingo_args = _clingo_args(getattr(args, "clingo", ""))
+        with _sigterm_interrupts():
+            return handlers[args.command](args)
     except UnsupportedFeatureError as exc:
         print(exc.render(), file=sys.stderr)
         return exitcodes.UNSUPPORTED
     except VbpError as exc:
         print(exc.render(), file=sys.stderr)
         return exitcodes.INPUT_ERROR
-    except ValueError as exc:  # e.g. shlex on an unbalanced quote
+    except KeyboardInterrupt as exc:
+        how = f" by {exc.args[0]}" if exc.args else ""
+        print(f"error: interrupted{how}", file=sys.stderr)
+        return _INTERRUPTED
+    except ValueError as exc:
+        if args.command != "bench":  # bench reports its bad settings as ValueError
+            return _internal_error(exc)
         print(f"error: {exc}", file=sys.stderr)
         return exitcodes.INPUT_ERROR
-    except KeyboardInterrupt:
-        print("error: interrupted", file=sys.stderr)
-        return exitcodes.TIMEOUT
+    except Exception as exc:  # a bug: say so, with the traceback to report
+        return _internal_error(exc)
+
+
+def _clingo_args(text: str) -> tuple[str, ...]:
+    """``--clingo='ARGS'`` split like a shell would; a bad quote is an option error."""
+    try:
+        return tuple(shlex.split(text)) if text else ()
+    except ValueError as exc:
+        raise OptionError(f"--clingo: {exc}") from None
+
+
+def _internal_error(exc: BaseException) -> int:
+    traceback.print_exception(exc, file=sys.stderr)
+    print(f"error: internal error: {type(exc).__name__}: {exc} (a bug; please report it)",
+          file=sys.stderr)
+    return exitcodes.INTERNAL_ERROR
 
 
 def json_dump(data: object) -> str:

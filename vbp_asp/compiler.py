@@ -42,16 +42,19 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+import clingo
 from clingo import Function, Number, String, Symbol
 
+from vbp_asp.ground_task import landmark_facts, mutex_facts, order_facts, read_ground_task
+from vbp_asp.lmcut import lmcut
 from vbp_asp.resources import encoding_path
 from vbp_asp.task import Action, Atom, Literal, Pins, Task, is_variable
 
 #: Encoding files per mode letter, in load order (all under ``encodings/``).
 _ENCODINGS: Mapping[str, tuple[str, ...]] = {
     "O": ("reachability.lp", "relevance.lp", "transition.lp", "sequential.lp",
-          "goal_count.lp", "goal.lp"),
-    "S": ("reachability.lp", "relevance.lp", "transition.lp", "parallel.lp", "goal.lp"),
+          "goal_count.lp", "landmarks.lp", "mutex.lp", "goal.lp"),
+    "S": ("reachability.lp", "relevance.lp", "exists_step.lp", "mutex.lp", "goal.lp"),
 }
 
 
@@ -113,14 +116,19 @@ def compile_program_text(task: Task, pins: Pins | None = None, mode: str = "O",
 
     ``python -m clingo $(encoding_files(mode)) view.lp`` grows the horizon until
     the first one with a plan (``istop="SAT"``) and optimizes cost there; for a
-    unit-cost task in mode ``O`` that optimum is the optimal plan cost.
+    unit-cost task in mode ``O`` that optimum is the optimal plan cost (with
+    general costs it is the first horizon's optimum only; :func:`vbp_asp.solver.solve`
+    goes on to prove it). The facts the driver derives after grounding ``base``
+    (action order, LM-cut landmarks) are computed here by grounding ``base`` once.
     """
+    letter = mode.strip().upper()
     compiled = compile_task(task, pins)
-    files = " ".join(p.name for p in encoding_files(mode))
+    derived = derived_facts(task, compiled, letter)
+    files = " ".join(p.name for p in encoding_files(letter))
     lines = [
         f"% vbp-asp program for domain '{task.domain_name}', problem '{task.problem_name}'"
-        f" (mode {mode.upper()}).",
-        f"% Run: python -m clingo {files} view.lp",
+        f" (mode {letter}).",
+        f"% Run: python -m clingo {files} view.lp   (from the encodings directory)",
         "#include <incmode>.",
         '#const istop="SAT".',
         "#const imin=0.",
@@ -135,7 +143,33 @@ def compile_program_text(task: Task, pins: Pins | None = None, mode: str = "O",
     lines.extend(f"{symbol}." for symbol in compiled.facts)
     lines.append("")
     lines.append(compiled.rules)
-    return "\n".join(lines)
+    lines.append("% derived from the grounded base program: action order, landmarks")
+    lines.extend(f"{symbol}." for symbol in derived)
+    return "\n".join(lines) + "\n"
+
+
+def derived_facts(task: Task, compiled: CompiledTask, mode: str) -> list[Symbol]:
+    """The facts the solver driver adds after grounding ``base``: the action order
+    (``aid/2``, ``first/2``, ``next/3``, ``last/2``, ``chained/1``; needed by mode S's
+    exists-step encoding), the ground mutex groups (``mutex/2``, ``mutex_exact/1``;
+    redundant) and, in mode ``O``, the LM-cut landmarks (``lmcut/1``, ``lm/2``,
+    ``lm_disjoint``; redundant). ``compiled`` is ``compile_task(task, pins)``.
+    A self-contained program must hold them."""
+    mode = mode.strip().upper()
+    ctl = clingo.Control(["--warn=none"])
+    for path in encoding_files(mode):
+        ctl.load(str(path))
+    with ctl.backend() as backend:
+        for symbol in compiled.facts:
+            backend.add_rule([backend.add_atom(symbol)])
+    ctl.add("base", [], compiled.rules)
+    ctl.ground([("base", [])])
+    ground = read_ground_task(ctl.symbolic_atoms)
+    facts = order_facts(ground) + mutex_facts(task, ground)
+    if mode == "O":
+        bound = lmcut(len(ground.fluents), ground.init, ground.goal, ground.relaxed())
+        facts.extend(landmark_facts(ground, bound.cuts))
+    return facts
 
 
 # -- facts ----------------------------------------------------------------------

@@ -23,6 +23,14 @@ class SourcePos:
         return f"{self.path}:{self.line}:{self.col}"
 
 
+def printable(text: str) -> str:
+    """``text`` with each non-printable character written as a Python escape (``\\x1b``)."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii")
+                   for c in text)
+
+
 class VbpError(Exception):
     """Base of all input errors; ``render()`` gives the one-line user message."""
 
@@ -34,8 +42,11 @@ class VbpError(Exception):
         self.pos = pos
 
     def render(self) -> str:
+        """One line; characters that are not printable (control bytes, line
+        separators) are shown escaped, so input text echoed in a message can
+        neither break the line nor drive the terminal."""
         prefix = f"{self.pos}: " if self.pos is not None else ""
-        return f"{prefix}error: {self.message}"
+        return printable(f"{prefix}error: {self.message}")
 
     def __str__(self) -> str:
         return self.render()

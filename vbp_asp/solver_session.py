@@ -2,17 +2,19 @@
 
 A :class:`HorizonSession` loads the encodings of a mode, adds the compiled
 facts through the backend and the schema rules as the ``base`` part, grounds
-``base`` once, and then extends the horizon shot by shot (``step(t)`` and
-``check(t)``; only ``query(h)`` of the current horizon is true). Each
-:meth:`HorizonSession.solve` runs clingo asynchronously so that a time limit
-can interrupt it; the best model seen so far survives an interruption.
+``base`` once (reading the ground task back, :mod:`vbp_asp.ground_task`), and
+then extends the horizon shot by shot (``step(t)`` and ``check(t)``). Only
+``query(h)`` of the horizon being solved is true and the steps after it are
+switched off, so any grounded horizon can be solved (again) at any time. Each :meth:`HorizonSession.solve` runs clingo
+asynchronously so that a time limit can interrupt it; the best model seen so
+far survives an interruption.
 """
 
 from __future__ import annotations
 
 import logging
 import time
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
@@ -21,6 +23,7 @@ import clingo
 from clingo import Function, Number
 
 from vbp_asp.compiler import CompiledTask, fluent_symbol
+from vbp_asp.ground_task import GroundTask, order_facts, read_ground_task
 from vbp_asp.result import SolveStats
 from vbp_asp.task import GroundAction, Literal
 
@@ -30,15 +33,15 @@ log = logging.getLogger(__name__)
 class ShotStatus(Enum):
     """How one solve call ended."""
 
-    UNSAT = "unsat"            # no model (under the bound) at this horizon
-    OPTIMAL = "optimal"        # best model found and the search space exhausted
+    UNSAT = "unsat"              # no model (under the bound) at this horizon
+    OPTIMAL = "optimal"          # best model found and the search space exhausted
     INTERRUPTED = "interrupted"  # time limit hit (a model may have been found)
-    SAT = "sat"                # a model, optimization not requested
+    SAT = "sat"                  # a model, optimization not requested
 
 
 @dataclass(frozen=True)
 class Model:
-    """A plan read off one answer set; ``cost`` as clingo's #minimize counts it."""
+    """A plan read off one answer set; steps in order, actions of a step in aid order."""
 
     plan: tuple[GroundAction, ...]
     steps: tuple[tuple[GroundAction, ...], ...]
@@ -51,15 +54,6 @@ class ShotResult:
     model: Model | None
 
 
-@dataclass(frozen=True)
-class BaseFacts:
-    """What grounding ``base`` revealed about the task."""
-
-    unreachable_goals: tuple[Literal, ...]
-    action_costs: tuple[int, ...]   # cost of every reachable action instance
-    reachable_actions: int
-
-
 class HorizonSession:
     """A clingo Control holding base, step(1..h) and check(0..h) of one task."""
 
@@ -67,52 +61,72 @@ class HorizonSession:
                  arguments: Sequence[str], stats: SolveStats) -> None:
         self._ctl = clingo.Control(list(arguments), logger=_log_clingo, message_limit=20)
         self._stats = stats
-        self.horizon = -1
+        self.horizon = -1   # the horizon being solved
+        self.grounded = -1  # the largest grounded horizon
         self._costs: dict[clingo.Symbol, int] = {}
+        self._aid: dict[clingo.Symbol, int] = {}
         for path in encodings:
             self._ctl.load(str(path))
-        with self._ctl.backend() as backend:
-            for symbol in compiled.facts:
-                backend.add_rule([backend.add_atom(symbol)])
+        self.add_facts(compiled.facts)
         self._ctl.add("base", [], compiled.rules)
+
+    def add_facts(self, facts: Iterable[clingo.Symbol]) -> None:
+        """Add facts through the backend (visible to every later grounding)."""
+        with self._ctl.backend() as backend:
+            for symbol in facts:
+                backend.add_rule([backend.add_atom(symbol)])
 
     # -- grounding ----------------------------------------------------------------
 
-    def ground_base(self, goal: Sequence[Literal]) -> BaseFacts:
-        """Ground ``base`` and ``check(0)``; report unreachable goals and costs."""
+    def ground_base(self) -> GroundTask:
+        """Ground ``base`` and ``check(0)``, add the action order; return the ground task."""
         self._ground([("base", []), ("check", [Number(0)])])
-        self.horizon = 0
-        self._ctl.assign_external(Function("query", [Number(0)]), True)
+        self.grounded = 0
+        self.select(0)
+        task = read_ground_task(self._ctl.symbolic_atoms)
+        self._costs = dict(zip(task.actions, task.cost))
+        self._aid = {act: i for i, act in enumerate(task.actions)}
+        self.add_facts(order_facts(task))
+        return task
+
+    def unreachable_goals(self, goal: Sequence[Literal]) -> list[Literal]:
+        """Goal literals the delete relaxation proves unreachable (after ground_base).
+
+        A positive goal atom without ``reach/1``; a negative goal whose atom is
+        true initially and deleted by no reachable action.
+        """
         atoms = self._ctl.symbolic_atoms
-        unreachable: list[Literal] = []
+        deleted = {sa.symbol.arguments[1] for sa in atoms.by_signature("del", 2)}
+        missing: list[Literal] = []
         for literal in goal:
             fluent = fluent_symbol(literal.atom)
             if literal.positive:
                 if atoms[Function("reach", [fluent])] is None:
-                    unreachable.append(literal)
-            elif atoms[Function("init", [fluent])] is not None and not any(
-                    True for _ in _deleters(atoms, fluent)):
-                unreachable.append(literal)
-        for sa in atoms.by_signature("cost", 2):
-            act, value = sa.symbol.arguments
-            self._costs[act] = self._costs.get(act, 0) + value.number
-        actions = sorted(sa.symbol.arguments[0] for sa in atoms.by_signature("poss", 1))
-        with self._ctl.backend() as backend:
-            for index, act in enumerate(actions, start=1):
-                fact = Function("aid", [act, Number(index)])
-                backend.add_rule([backend.add_atom(fact)])
-        reachable = len(actions)
-        return BaseFacts(tuple(unreachable), tuple(self._costs.values()), reachable)
+                    missing.append(literal)
+            elif atoms[Function("init", [fluent])] is not None and fluent not in deleted:
+                missing.append(literal)
+        return missing
 
     def extend_to(self, horizon: int) -> None:
-        """Ground the steps up to ``horizon`` and make it the queried one."""
-        while self.horizon < horizon:
-            t = self.horizon + 1
+        """Ground the steps up to ``horizon`` and select it (see :meth:`select`)."""
+        while self.grounded < horizon:
+            t = self.grounded + 1
             self._ground([("step", [Number(t)]), ("check", [Number(t)])])
-            self._ctl.assign_external(Function("query", [Number(t - 1)]), False)
-            self._ctl.assign_external(Function("query", [Number(t)]), True)
-            self.horizon = t
-        self._stats.horizon = self.horizon
+            self.grounded = t
+        self.select(horizon)
+
+    def select(self, horizon: int) -> None:
+        """Solve at ``horizon`` (<= grounded) from now on: only ``query(horizon)`` is
+        true, and the steps beyond it are switched off (``inactive(t)``)."""
+        if horizon > self.grounded:
+            self.extend_to(horizon)
+            return
+        for t in range(self.grounded + 1):
+            self._ctl.assign_external(Function("query", [Number(t)]), t == horizon)
+            if t > 0:
+                self._ctl.assign_external(Function("inactive", [Number(t)]), t > horizon)
+        self.horizon = horizon
+        self._stats.horizon = max(self._stats.horizon, horizon)
 
     def _ground(self, parts: list[tuple[str, list[clingo.Symbol]]]) -> None:
         started = time.monotonic()
@@ -138,7 +152,7 @@ class HorizonSession:
         found: list[Model] = []
 
         def on_model(model: clingo.Model) -> None:
-            found.append(_read_model(model, self._costs))
+            found.append(self._read_model(model))
 
         started = time.monotonic()
         with self._ctl.solve(on_model=on_model, async_=True) as handle:  # type: ignore[union-attr]
@@ -159,35 +173,30 @@ class HorizonSession:
         return ShotResult(ShotStatus.SAT, model)
 
     def _record_size(self) -> None:
-        problem = self._ctl.statistics.get("problem", {})
-        lp = problem.get("lp", {})
+        lp = self._ctl.statistics.get("problem", {}).get("lp", {})
         self._stats.ground_rules = int(lp.get("rules", 0))
         self._stats.ground_atoms = int(lp.get("atoms", 0))
 
+    def _read_model(self, model: clingo.Model) -> Model:
+        """The plan in a model: occurs(act(name,args..),t) by t, then by aid.
 
-def _read_model(model: clingo.Model, costs: dict[clingo.Symbol, int]) -> Model:
-    """The plan in a model: occurs(act(name,args..),t), ordered by t then name.
-
-    The cost is summed from the ``cost/2`` facts, not taken from the model: with
-    optimization switched off clingo reports none.
-    """
-    by_step: dict[int, list[GroundAction]] = {}
-    cost = 0
-    for symbol in model.symbols(shown=True):
-        if symbol.name == "occurs" and len(symbol.arguments) == 2:
-            act, t = symbol.arguments
-            name, *args = (a.string for a in act.arguments)
-            by_step.setdefault(t.number, []).append(GroundAction(name, tuple(args)))
-            cost += costs.get(act, 0)
-    steps = tuple(tuple(sorted(by_step[t])) for t in sorted(by_step))
-    plan = tuple(step for group in steps for step in group)
-    return Model(plan, steps, cost)
+        The cost is summed from the ``cost/2`` facts, not taken from the model:
+        with optimization switched off clingo reports none.
+        """
+        by_step: dict[int, list[clingo.Symbol]] = {}
+        for symbol in model.symbols(shown=True):
+            if symbol.name == "occurs" and len(symbol.arguments) == 2:
+                act, t = symbol.arguments
+                by_step.setdefault(t.number, []).append(act)
+        steps = tuple(tuple(_ground_action(a) for a in sorted(by_step[t], key=self._aid.__getitem__))
+                      for t in sorted(by_step))
+        cost = sum(self._costs[a] for acts in by_step.values() for a in acts)
+        return Model(tuple(a for step in steps for a in step), steps, cost)
 
 
-def _deleters(atoms: clingo.SymbolicAtoms, fluent: clingo.Symbol):
-    for sa in atoms.by_signature("del", 2):
-        if sa.symbol.arguments[1] == fluent:
-            yield sa
+def _ground_action(act: clingo.Symbol) -> GroundAction:
+    name, *args = (a.string for a in act.arguments)
+    return GroundAction(name, tuple(args))
 
 
 def _log_clingo(code: clingo.MessageCode, message: str) -> None:

@@ -29,6 +29,7 @@ def read_text(path: str | os.PathLike[str]) -> str:
         col = exc.start - (before.rfind(b"\n") + 1) + 1
         raise InputFileError(f"invalid UTF-8 byte 0x{data[exc.start]:02x} in '{name}'",
                              SourcePos(name, line, col)) from None
+    text = text.removeprefix("\ufeff")  # a byte order mark alone is an empty file too
     if not text.strip():
         raise InputFileError(f"'{name}' is empty", start)
-    return text.removeprefix("\ufeff")
+    return text

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import yaml
 
-from vbp_asp.errors import SourcePos, ViewsError
+from vbp_asp.errors import SourcePos, VbpError, ViewsError
 from vbp_asp.task import Task
 from vbp_asp.textfile import read_text
 
@@ -70,25 +70,49 @@ def load_views(path: str | os.PathLike[str], task: Task) -> ViewSpec:
 
 def parse_views(text: str, task: Task, path: str = "views.yaml") -> ViewSpec:
     """Parse and check views text; ``path`` is only used in error positions."""
-    return _Checker(path, task).spec(_compose(text, path))
+    return _Checker(path, task).spec(compose_yaml(text, path))
 
 
-def _compose(text: str, path: str) -> yaml.Node | None:
-    """The YAML node tree of ``text``; a syntax error becomes a positioned ViewsError."""
+#: Deepest YAML nesting accepted; PyYAML's composer recurses, and the files here
+#: are a few levels deep, so anything deeper is an error, not a RecursionError.
+MAX_YAML_DEPTH = 64
+
+
+class _DepthLimitedLoader(yaml.SafeLoader):
+    """PyYAML's safe loader refusing nodes nested deeper than MAX_YAML_DEPTH."""
+
+    _depth = 0
+
+    def compose_node(self, parent: yaml.Node | None, index: object) -> yaml.Node | None:
+        self._depth += 1
+        try:
+            if self._depth > MAX_YAML_DEPTH:
+                raise yaml.composer.ComposerError(
+                    None, None, f"nested deeper than {MAX_YAML_DEPTH} levels",
+                    self.peek_event().start_mark)
+            return super().compose_node(parent, index)  # type: ignore[no-any-return]
+        finally:
+            self._depth -= 1
+
+
+def compose_yaml(text: str, path: str, error: type[VbpError] = ViewsError,
+                 prefix: str = "invalid YAML") -> yaml.Node | None:
+    """The YAML node tree of ``text`` (None if it holds no document); any YAML
+    error becomes ``error`` positioned in ``path``, its message after ``prefix``."""
     try:
-        return yaml.compose(text, Loader=yaml.SafeLoader)
+        return yaml.compose(text, Loader=_DepthLimitedLoader)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
-        pos = SourcePos(path, mark.line + 1, mark.column + 1) if mark else None
+        pos = SourcePos(path, mark.line + 1, mark.column + 1) if mark else SourcePos(path, 1, 1)
         problem = exc.problem or exc.context or "malformed YAML"
         if exc.context and problem.startswith("but "):  # "expected X" "but found Y"
             problem = f"{exc.context} {problem}"
-        raise ViewsError(f"invalid YAML: {problem}", pos) from None
+        raise error(f"{prefix}: {problem}", pos) from None
     except yaml.reader.ReaderError as exc:  # a character YAML does not allow
         before = text[: exc.position]
         pos = SourcePos(path, before.count("\n") + 1, exc.position - before.rfind("\n"))
-        raise ViewsError(f"invalid YAML: unacceptable character #x{exc.character:04x}: "
-                         f"{exc.reason}", pos) from None
+        raise error(f"{prefix}: unacceptable character #x{exc.character:04x}: "
+                    f"{exc.reason}", pos) from None
 
 
 class _Checker:

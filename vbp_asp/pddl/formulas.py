@@ -138,29 +138,33 @@ def parse_condition(scope: Scope, node: Node, goal: bool = False
     """A precondition (``goal=False``) or goal as literals and equalities."""
     literals: list[Literal] = []
     equalities: list[Equality] = []
-    _condition(scope, node, True, goal, literals, equalities)
+    # Depth first, left to right, on an explicit stack: nesting depth is unlimited.
+    todo: list[tuple[Node, bool]] = [(node, True)]
+    while todo:
+        item, positive = todo.pop()
+        todo.extend(reversed(_condition(scope, item, positive, goal, literals, equalities)))
     return literals, equalities
 
 
 def _condition(scope: Scope, node: Node, positive: bool, goal: bool,
-               literals: list[Literal], equalities: list[Equality]) -> None:
+               literals: list[Literal], equalities: list[Equality]) -> list[tuple[Node, bool]]:
+    """Read one condition node; returns the sub-conditions still to read."""
     found = _head(scope, node, "a condition")
     if found is None:
-        return
+        return []
     lst, head = found
     src = scope.src
     name = head.text
     if name == "and":
         if not positive:
             raise src.unsupported(head, "negated and")
-        for item in lst.items[1:]:
-            _condition(scope, item, positive, goal, literals, equalities)
-    elif name == "not":
+        return [(item, positive) for item in lst.items[1:]]
+    if name == "not":
         cur = Cursor(src, lst, 1)
         inner = cur.take("a condition after 'not'")
         cur.end()
-        _condition(scope, inner, not positive, goal, literals, equalities)
-    elif name == "=":
+        return [(inner, not positive)]
+    if name == "=":
         if goal:
             raise src.unsupported(head, "equality in goal")
         cur = Cursor(src, lst, 1)
@@ -179,6 +183,7 @@ def _condition(scope: Scope, node: Node, positive: bool, goal: bool,
         raise src.unsupported(head, _UNSUPPORTED_CONDITIONS[name])
     else:
         raise scope.unknown_predicate(head)
+    return []
 
 
 @dataclass
@@ -193,20 +198,22 @@ class Effects:
 def parse_effect(scope: Scope, node: Node) -> Effects:
     """An action's ``:effect`` (nested conjunctions flattened)."""
     effects = Effects()
-    _effect(scope, node, effects)
+    todo = [node]  # an explicit stack, as in parse_condition
+    while todo:
+        todo.extend(reversed(_effect(scope, todo.pop(), effects)))
     return effects
 
 
-def _effect(scope: Scope, node: Node, out: Effects) -> None:
+def _effect(scope: Scope, node: Node, out: Effects) -> list[Node]:
+    """Read one effect node; returns the sub-effects of a conjunction still to read."""
     found = _head(scope, node, "an effect")
     if found is None:
-        return
+        return []
     lst, head = found
     name = head.text
     if name == "and":
-        for item in lst.items[1:]:
-            _effect(scope, item, out)
-    elif name == "not":
+        return lst.items[1:]
+    if name == "not":
         cur = Cursor(scope.src, lst, 1)
         inner = cur.take("an atom after 'not'")
         cur.end()
@@ -218,6 +225,7 @@ def _effect(scope: Scope, node: Node, out: Effects) -> None:
         out.costs.append(_increase(scope, lst, head))
     else:
         out.adds.append(_effect_atom(scope, lst, head))
+    return []
 
 
 def _effect_atom(scope: Scope, lst: SList, head: Word) -> Atom:
@@ -256,8 +264,16 @@ def _increase(scope: Scope, lst: SList, head: Word) -> CostTerm:
     return CostTerm(function=scope.function_term(value))
 
 
+#: Largest number accepted: clingo's integers are 32-bit signed.
+MAX_NUMBER = 2**31 - 1
+
+
 def parse_natural(src: Source, word: Word, what: str) -> int:
-    """A non-negative integer (Fast Downward rejects negative and fractional numbers)."""
-    if not word.text.isdigit():
+    """A non-negative integer (Fast Downward rejects negative and fractional numbers)
+    of at most MAX_NUMBER."""
+    if not (word.text.isascii() and word.text.isdigit()):
         raise src.semantic(word, f"{what} must be a non-negative integer, got '{word.text}'")
-    return int(word.text)
+    value = int(word.text)
+    if value > MAX_NUMBER:
+        raise src.semantic(word, f"{what} must be at most {MAX_NUMBER}, got '{word.text}'")
+    return value

@@ -1,0 +1,53 @@
+% exists_step.lp -- program part `step(t)` for mode S: relaxed exists-step plans.
+%
+% The actions of one step run in the fixed order aid/2 (the driver numbers the
+% candidate actions by their relaxed-planning-graph layer), and each one sees the
+% effects of those before it in the same step. So a step is a sequence of
+% distinct actions, each executable when it runs: serialising the steps in aid
+% order gives a sequential plan, and every sequential plan is one with one action
+% per step, so no plan is lost. Far fewer steps are needed than with the
+% forall-step semantics when causal chains follow the order.
+% Per fluent F the actions that mention or change it are chained in aid order
+% (facts first/2, next/3, last/2 and chained(F) for every chained fluent, from
+% the driver), so the encoding is linear.
+% Replaces transition.lp's holds/2 rules (load one of the two).
+% Reads:  candidate/1, pre/2, npre/2, add/2, del/2, cost/2, first(F,A), next(F,A,B),
+%         last(F,A) (A's position in F's chain), chained/1, holds/2.
+% Writes: occurs(A,t), val(F,A,t) (F holds just before A runs in step t), the
+%         external inactive(t) (the driver switches off steps beyond the horizon),
+%         holds(F,t), added/2, deleted/2, used/1.
+
+#defined first/2.  #defined next/3.  #defined last/2.  #defined chained/1.
+
+#program step(t).
+
+{ occurs(A,t) : candidate(A) }.
+
+val(F,A,t) :- first(F,A), holds(F,t-1).
+val(F,B,t) :- next(F,A,B), occurs(A,t), add(A,F).
+val(F,B,t) :- next(F,A,B), val(F,A,t), not del(A,F).
+val(F,B,t) :- next(F,A,B), val(F,A,t), del(A,F), not occurs(A,t).
+
+holds(F,t) :- last(F,A), occurs(A,t), add(A,F).
+holds(F,t) :- last(F,A), val(F,A,t), not del(A,F).
+holds(F,t) :- last(F,A), val(F,A,t), del(A,F), not occurs(A,t).
+holds(F,t) :- holds(F,t-1), not chained(F).
+
+:- occurs(A,t), pre(A,F),  not val(F,A,t).
+:- occurs(A,t), npre(A,F), val(F,A,t).
+
+added(F,t)   :- occurs(A,t), add(A,F).
+deleted(F,t) :- occurs(A,t), del(A,F).
+used(t) :- occurs(_,t).
+
+% Steps beyond the horizon being solved are switched off by the driver when it
+% solves a smaller horizon than the grounded one (false by default, incmode).
+#external inactive(t).
+:- used(t), inactive(t).
+
+% Empty steps only at the end (sound symmetry breaking, as in transition.lp).
+:- used(t), t > 1, not used(t-1).
+
+#minimize { C,A,t : occurs(A,t), cost(A,C) }.
+
+#show occurs/2.

@@ -1,0 +1,17 @@
+% mutex.lp -- program part `step(t)`: verified mutex invariants as redundant constraints.
+%
+% mutex(G,F): fluent F belongs to ground mutex group G, facts added by the driver
+% from vbp_asp.invariants (each group is proven by induction to hold at most one
+% true atom in every reachable state, e.g. a package is at one place or in one
+% truck). Implied by the initial state and the actions, the constraint lets the
+% solver reason backwards from the goal without impossible intermediate states.
+% mutex_exact(G): exactly one atom of G holds in every reachable state.
+% Reads:  mutex/2, mutex_exact/1, holds/2.
+% Writes: nothing.
+
+#defined mutex/2.  #defined mutex_exact/1.
+
+#program step(t).
+
+:- mutex(G,_), 2 #count { F : mutex(G,F), holds(F,t) }.
+:- mutex_exact(G), #count { F : mutex(G,F), holds(F,t) } = 0.

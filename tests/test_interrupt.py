@@ -1,0 +1,66 @@
+"""Ctrl-C and ``kill``: an interrupted ``vbp-asp plan`` stops at once and cleanly.
+
+The planner runs as a real process on a task it cannot finish within seconds
+(kitchen goal 3+5, one view, mode O: over 20 s on the CI machine). After 1.5 s
+it gets SIGTERM or SIGINT and must then, within a few seconds, exit with 20,
+print exactly one line on stderr (no traceback), print nothing on stdout and
+leave no ``--plan-file`` (nor a temporary file) behind.
+"""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from vbp_asp import exitcodes
+from vbp_asp.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+KITCHEN = ROOT / "domains" / "kitchen"
+
+
+@pytest.fixture(scope="module")
+def long_problem(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("export")
+    assert main(["catalog", str(KITCHEN / "catalog.yaml"), "--export", str(out), "-q"]) == 0
+    return out / "3+5.pddl"
+
+
+def _default_sigint() -> None:
+    # A shell starts background jobs with SIGINT ignored, and Python then keeps
+    # ignoring it; a user at a terminal has the default, which this restores.
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+@pytest.mark.parametrize(("sig", "message"), [
+    (signal.SIGTERM, "error: interrupted by SIGTERM"),
+    (signal.SIGINT, "error: interrupted"),
+], ids=["SIGTERM", "SIGINT"])
+def test_signal_stops_plan_cleanly(long_problem: Path, tmp_path: Path, sig: signal.Signals,
+                                   message: str) -> None:
+    plan_file = tmp_path / "out.plan"
+    command = [sys.executable, "-m", "vbp_asp.cli", "plan", str(KITCHEN / "domain.pddl"),
+               str(long_problem), "--modes", "O", "--timeout", "60", "--plan-file", str(plan_file)]
+    proc = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, preexec_fn=_default_sigint)
+    try:
+        time.sleep(1.5)
+        assert proc.poll() is None, "the task finished before it could be interrupted"
+        sent = time.monotonic()
+        proc.send_signal(sig)
+        out, err = proc.communicate(timeout=30)
+        stopped_after = time.monotonic() - sent
+    finally:
+        proc.kill()
+        proc.wait()
+    assert "Traceback" not in err
+    assert proc.returncode == exitcodes.TIMEOUT, err
+    assert err.splitlines() == [message]
+    assert out == ""
+    assert list(tmp_path.iterdir()) == []  # neither the plan file nor a temporary one
+    assert stopped_after < 5, f"took {stopped_after:.1f}s to stop"

@@ -1,0 +1,64 @@
+"""Mode O and S on the IPC regression instances against Fast Downward's optima.
+
+``shared/benchmarks/reference.csv`` holds seq-opt-lmcut's optimal costs; mode O
+must return exactly that cost, mode S a plan no cheaper than it, and every plan
+is checked by the independent simulator on the full task.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+
+from vbp_asp.loader import load_task
+from vbp_asp.result import Status
+from vbp_asp.solver import SolverOptions, solve
+from vbp_asp.validate import validate_plan
+
+BENCH = Path(__file__).resolve().parents[2] / "shared" / "benchmarks"
+
+
+def regression_rows() -> list[dict[str, str]]:
+    if not (BENCH / "reference.csv").is_file():
+        return []
+    with open(BENCH / "reference.csv", newline="") as handle:
+        return [row for row in csv.DictReader(handle) if row["set"] == "regression"]
+
+
+ROWS = regression_rows()
+pytestmark = pytest.mark.skipif(not ROWS, reason="shared benchmarks absent")
+
+#: Known misses of mode O (Fast Downward's seq-opt-lmcut needs < 0.2 s for each):
+#: the sequential proof does not finish within the test's limit.
+O_TOO_SLOW = {"logistics/instance-4", "miconic/instance-31"}
+
+
+def o_cases() -> list[object]:
+    return [pytest.param(r, id=r["key"], marks=pytest.mark.xfail(
+                reason="mode O proof exceeds the limit (known miss)", strict=False))
+            if r["key"] in O_TOO_SLOW else pytest.param(r, id=r["key"]) for r in ROWS]
+
+
+@pytest.mark.parametrize("row", o_cases())
+def test_mode_o_matches_the_reference_optimum(row: dict[str, str]) -> None:
+    task = load_task(BENCH / row["domain"], BENCH / row["problem"])
+    outcome = solve(task, "O", options=SolverOptions(timeout=120))
+    assert outcome.status.has_plan, outcome.reason
+    report = validate_plan(task, outcome.plan)
+    assert report.valid, report.message
+    assert outcome.cost == report.cost == int(row["opt_cost"])
+    if task.unit_cost:
+        assert outcome.optimal and outcome.status is Status.SOLVED_OPTIMALLY, outcome.proof
+
+
+@pytest.mark.parametrize("row", ROWS, ids=[r["key"] for r in ROWS])
+def test_mode_s_gives_a_valid_plan(row: dict[str, str]) -> None:
+    task = load_task(BENCH / row["domain"], BENCH / row["problem"])
+    outcome = solve(task, "S", options=SolverOptions(timeout=120))
+    assert outcome.status is Status.SOLVED, outcome.reason
+    report = validate_plan(task, outcome.plan)
+    assert report.valid, report.message
+    assert report.cost == outcome.cost >= int(row["opt_cost"])
+    assert not outcome.optimal

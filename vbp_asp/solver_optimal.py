@@ -1,0 +1,233 @@
+"""Mode O: a plan of minimal cost, with a proof that holds for non-unit costs.
+
+An optimum at one fixed horizon proves nothing by itself (Spies et al. 2019).
+The argument used here: the sequential encoding lets empty steps come only at
+the end, so horizon h covers every plan of at most h steps; solving horizon h
+under the bound ``cost <= U-1`` (clingo's ``--opt-mode=opt,U-1``) and finding
+nothing shows that no plan of at most h steps is cheaper than the incumbent U.
+
+1. LM-cut on the grounded delete relaxation gives a lower bound L on every
+   plan's cost, and its cuts become landmark constraints (``landmarks.lp``).
+   No plan has fewer than ceil(L / c_max) steps: the horizon starts there.
+2. Horizons grow one by one, optimizing where a plan exists. If no plan has
+   appeared after ``o_incumbent_after`` seconds, mode S (exists-step, a separate
+   Control) is asked for one: its cost U bounds the rest of the search.
+3. U is proven optimal when
+   - U <= L (the LM-cut bound), or
+   - all actions cost the same c > 0 and a plan was found at horizon h after
+     every smaller horizon was refuted (so U = c*h), or
+   - horizon floor((U-1)/c_min) is refuted under the bound, c_min > 0 being the
+     cheapest action: a cheaper plan cannot have more steps.
+4. With zero-cost actions no step bound exists: unless LM-cut closes the gap,
+   the horizon grows until ``zero_cost_slack`` horizons brought nothing cheaper,
+   and the result says "minimal cost among plans of at most H steps".
+
+When time (or ``o_proof_budget``) runs out the best plan is returned as
+``solved`` together with the bound that was proven.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+from vbp_asp.ground_task import GroundTask, landmark_facts
+from vbp_asp.lmcut import lmcut
+from vbp_asp.result import SolveOutcome, Status
+from vbp_asp.solver_common import Clock, Emit, SolverOptions, timed_out
+from vbp_asp.solver_session import HorizonSession, Model, ShotStatus
+
+#: Asks mode S for a plan within the given seconds (None if it finds none).
+Probe = Callable[[float | None], "Model | None"]
+
+
+def solve_optimal(session: HorizonSession, ground: GroundTask, clock: Clock,
+                  options: SolverOptions, emit: Emit, probe: Probe) -> SolveOutcome:
+    """Mode O on a session whose ``base`` is grounded (see the module docstring)."""
+    bound = lmcut(len(ground.fluents), ground.init, ground.goal, ground.relaxed())
+    if bound.value is None:
+        return SolveOutcome(Status.UNSOLVABLE, reason="the goal is unreachable even when "
+                                                     "deletes are ignored (delete relaxation)")
+    session.add_facts(landmark_facts(ground, bound.cuts))
+    search = _Search(session, ground.cost, bound.value, clock, options, emit, probe)
+    return search.run()
+
+
+class _Search:
+    """The state of one mode-O run: incumbent, bounds, the horizon loop."""
+
+    def __init__(self, session: HorizonSession, costs: tuple[int, ...], lower: int,
+                 clock: Clock, options: SolverOptions, emit: Emit, probe: Probe) -> None:
+        self.session, self.costs, self.lower = session, costs, lower
+        self.clock, self.options, self.emit, self.probe = clock, options, emit, probe
+        self.c_min = min(costs, default=1)
+        self.c_max = max(costs, default=1)
+        self.uniform = self.c_min > 0 and self.c_min == self.c_max
+        self.best: Model | None = None
+        self.improved_at = 0
+        self.probed = False
+        self.proof_deadline: float | None = None
+
+    def run(self) -> SolveOutcome:
+        first = -(-self.lower // self.c_max) if self.c_max > 0 else 0
+        self.low = min(first, self.options.max_horizon)  # smallest horizon not refuted
+        self.slice = self.options.o_incumbent_after
+        while True:
+            if self.best is not None:
+                outcome = self._improve()
+                if outcome is not None:
+                    return outcome
+            outcome = self._refute()
+            if outcome is not None:
+                return outcome
+            self.slice *= 2
+
+    def _refute(self) -> SolveOutcome | None:
+        """One shot at the smallest unrefuted horizon; an outcome if the run ends."""
+        h = self.low
+        self.session.select(h)
+        self.emit("horizon", h, None if self.best is None else self.best.cost)
+        shot = self.session.solve(optimize=not self.uniform, bound=self._cap(),
+                                  time_limit=self._time_limit(self.slice))
+        found_here = shot.model is not None and self._offer(shot.model, h)
+        if shot.status is ShotStatus.INTERRUPTED:
+            if self._may_probe():
+                self._run_probe(h)
+                return None
+            if self._out_of_time():
+                return timed_out(self.best, h, "O", self._proven(h))
+            return None
+        # Horizon h is exhausted: no plan within h steps is cheaper than best.
+        self.low = h + 1
+        if self.best is not None:
+            outcome = self._finished(h, found_here)
+            if outcome is not None:
+                return outcome
+        if h >= self.options.max_horizon:
+            if self.best is None:
+                return SolveOutcome(Status.TIMEOUT, reason=f"no plan up to horizon {h}")
+            return self._bounded(h, f"stopped at max_horizon {h}")
+        if self._out_of_time():
+            return timed_out(self.best, self.low, "O", self._proven(self.low))
+        return None
+
+    def _improve(self) -> SolveOutcome | None:
+        """One shot for a cheaper plan at the largest horizon that can hold one.
+
+        Finishing it proves the incumbent (or the plan it finds) optimal.
+        """
+        assert self.best is not None
+        top = self._step_limit(self.best.cost)
+        if top is None or top <= self.low:
+            return None
+        h = min(top, self.options.max_horizon)
+        self.session.select(h)
+        self.emit("horizon", h, self.best.cost)
+        shot = self.session.solve(optimize=True, bound=self._cap(),
+                                  time_limit=self._time_limit(self.slice))
+        if shot.model is not None:
+            self._offer(shot.model, h)
+        if shot.status is ShotStatus.INTERRUPTED:
+            if self._out_of_time():
+                return timed_out(self.best, self.low, "O", self._proven(self.low))
+            return None
+        if h < top:
+            return self._bounded(h, f"stopped at max_horizon {h}")
+        return SolveOutcome(Status.SOLVED_OPTIMALLY, self.best.plan, self.best.cost, optimal=True,
+                            proof=f"optimal: no plan with cost < {self.best.cost} within {top} "
+                                  f"steps (c_min={self.c_min})")
+
+    def _out_of_time(self) -> bool:
+        return self.clock.expired() or self._proof_time_over()
+
+    # -- incumbent ------------------------------------------------------------------
+
+    def _offer(self, model: Model, horizon: int) -> bool:
+        """Take ``model`` if it is cheaper than the incumbent."""
+        if self.best is not None and model.cost >= self.best.cost:
+            return False
+        if self.best is None and self.options.o_proof_budget is not None:
+            self.proof_deadline = time.monotonic() + self.options.o_proof_budget
+        self.best, self.improved_at = model, horizon
+        self.emit("plan", horizon, model.cost)
+        return True
+
+    def _cap(self) -> int | None:
+        return None if self.best is None else self.best.cost - 1
+
+    def _time_limit(self, slice_: float) -> float | None:
+        """Seconds for the next shot: a slice while there is something else to try
+        (the probe, or the other end of the horizon range), else all that is left."""
+        limit = self.clock.remaining()
+        if self.best is not None or not self.probed:
+            limit = self.clock.limit(slice_)
+        if self.proof_deadline is not None:
+            left = max(0.0, self.proof_deadline - time.monotonic())
+            limit = left if limit is None else min(limit, left)
+        return limit
+
+    def _proof_time_over(self) -> bool:
+        return self.proof_deadline is not None and time.monotonic() >= self.proof_deadline
+
+    def _may_probe(self) -> bool:
+        return self.best is None and not self.probed and not self.clock.expired()
+
+    def _run_probe(self, horizon: int) -> None:
+        self.probed = True
+        self.emit("probe", horizon, None)
+        model = self.probe(self.clock.remaining())
+        if model is not None:
+            self._offer(model, horizon)
+
+    # -- proofs ---------------------------------------------------------------------
+
+    def _finished(self, h: int, found_here: bool) -> SolveOutcome | None:
+        """The final outcome once horizon h is exhausted, or None to go on."""
+        assert self.best is not None
+        cost = self.best.cost
+        proof = ""
+        if cost <= self.lower:
+            proof = f"optimal: cost {cost} equals the LM-cut lower bound"
+        elif self.uniform and found_here:
+            proof = (f"optimal: no plan has fewer than {h} steps (LM-cut bound {self.lower}, "
+                     f"then each horizon refuted) and every action costs {self.c_min}")
+        else:
+            limit = self._step_limit(cost)
+            if limit is not None and h >= limit:
+                proof = (f"optimal: no plan with cost < {cost} within {limit} steps "
+                         f"(c_min={self.c_min})")
+            elif limit is None and h - self.improved_at >= self.options.zero_cost_slack:
+                return self._bounded(h, "zero-cost actions: no global proof")
+        if not proof:
+            return None
+        return SolveOutcome(Status.SOLVED_OPTIMALLY, self.best.plan, cost, optimal=True,
+                            proof=proof)
+
+    def _step_limit(self, cost: int) -> int | None:
+        """Most steps a plan cheaper than ``cost`` can have; None if unbounded."""
+        if self.c_min < 0:
+            return None
+        if cost <= 0:
+            return 0
+        if self.c_min == 0:
+            return None
+        return (cost - 1) // self.c_min
+
+    def _proven(self, unrefuted: int) -> str:
+        """The bound proven when the search stops at horizon ``unrefuted``.
+
+        Every horizon below it is refuted (by LM-cut or by search, under the
+        incumbent's bound), so a plan cheaper than the incumbent has at least
+        ``unrefuted`` steps and costs at least c_min per step.
+        """
+        lower = max(self.lower, self.c_min * unrefuted)
+        if self.best is not None:
+            lower = min(lower, self.best.cost)
+        return (f"proven lower bound {lower} (LM-cut {self.lower}; no cheaper plan within "
+                f"{max(0, unrefuted - 1)} steps)")
+
+    def _bounded(self, horizon: int, why: str) -> SolveOutcome:
+        assert self.best is not None
+        return SolveOutcome(Status.SOLVED, self.best.plan, self.best.cost, optimal=False,
+                            proof=f"minimal cost among plans of at most {horizon} steps "
+                                  f"({why}); LM-cut lower bound {self.lower}")
