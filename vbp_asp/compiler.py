@@ -55,11 +55,14 @@ _ENCODINGS: Mapping[str, tuple[str, ...]] = {
     "O": ("reachability.lp", "relevance.lp", "transition.lp", "sequential.lp",
           "goal_count.lp", "landmarks.lp", "mutex.lp", "goal.lp"),
     "S": ("reachability.lp", "relevance.lp", "exists_step.lp", "mutex.lp", "goal.lp"),
+    # Not a planning mode: mode O's relaxation for proofs with zero-cost actions.
+    "Z": ("reachability.lp", "relevance.lp", "zero_relaxed.lp", "mutex.lp"),
 }
 
 
 def encoding_files(mode: str) -> list[Path]:
-    """The encoding files mode ``"O"`` (sequential) or ``"S"`` (parallel) loads."""
+    """The encoding files mode ``"O"`` (sequential) or ``"S"`` (exists-step) loads
+    (``"Z"``: mode O's zero-cost relaxation, used for proofs only)."""
     letter = mode.strip().upper()
     if letter not in _ENCODINGS:
         raise ValueError(f"mode must be 'S' or 'O' (got '{mode}')")

@@ -20,7 +20,7 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from vbp_asp.errors import OptionError
 from vbp_asp.filter import FilterResult, filter_task
@@ -142,20 +142,39 @@ def plan_task(
 
 def _solve_view(task: Task, view: View, mode: str, pins: Pins, options: PlanOptions,
                 deadline: float | None) -> SolveOutcome:
-    """Solve one filtered view; view 1 first tries the cheap unsolvability proofs."""
+    """Solve one filtered view; view 1 first tries the cheap unsolvability proofs.
+
+    Under a time limit an ``O`` view first gets a quick ``S`` plan (with a
+    quarter of the remaining time at most), so that a proof that does not finish
+    in time still leaves a plan: the result then says that optimality was not
+    proven.
+    """
     if view.index == 1:
         proof = analyse_goal(task)
         if proof is not None:
             return SolveOutcome(Status.UNSOLVABLE, reason=f"view 1: {proof.reason}")
-    remaining = None if deadline is None else max(0.0, deadline - time.monotonic())
-    solver_options = SolverOptions(
-        timeout=remaining,
-        max_horizon=options.max_horizon,
-        seed=options.seed,
-        clingo_args=options.clingo_args,
-        s_improve_budget=options.s_improve_budget,
-    )
-    return solve(task, mode, pins=pins, options=solver_options)
+    fallback: SolveOutcome | None = None
+    if mode == "O" and deadline is not None:
+        fallback = solve(task, "S", pins=pins,
+                         options=_solver_options(options, _remaining(deadline) / 4))
+        if fallback.status is Status.UNSOLVABLE:
+            return fallback
+    outcome = solve(task, mode, pins=pins, options=_solver_options(options, _remaining(deadline)))
+    if outcome.status.has_plan or fallback is None or not fallback.status.has_plan:
+        return outcome
+    return replace(fallback, proof=(f"mode O found no plan in time ({outcome.reason}); "
+                                    f"plan from mode S, optimality not proven"),
+                   stats=outcome.stats)
+
+
+def _remaining(deadline: float | None) -> float | None:
+    return None if deadline is None else max(0.0, deadline - time.monotonic())
+
+
+def _solver_options(options: PlanOptions, timeout: float | None) -> SolverOptions:
+    return SolverOptions(timeout=timeout, max_horizon=options.max_horizon, seed=options.seed,
+                         clingo_args=options.clingo_args,
+                         s_improve_budget=options.s_improve_budget)
 
 
 def _no_plan(task: Task, view: View, view_count: int, outcome: SolveOutcome,

@@ -25,21 +25,17 @@ from clingo import Symbol
 
 from vbp_asp.compiler import CompiledTask, compile_task, encoding_files
 from vbp_asp.errors import OptionError
-from vbp_asp.ground_task import mutex_facts
+from vbp_asp.ground_task import GroundTask, mutex_facts
 from vbp_asp.result import SolveOutcome, SolveStats, Status
 from vbp_asp.solver_common import (Clock, EventCallback, SolverEvent, SolverOptions, emitter,
                                    log)
 from vbp_asp.solver_optimal import solve_optimal
 from vbp_asp.solver_satisficing import solve_satisficing
-from vbp_asp.solver_session import HorizonSession, Model
+from vbp_asp.solver_session import HorizonSession
 from vbp_asp.task import Literal, Pins, Task
 from vbp_asp.validate import validate_plan
 
 __all__ = ["SolverEvent", "SolverOptions", "solve"]
-
-#: Improvement budget of the mode-S probe that gives mode O its first plan.
-PROBE_IMPROVE_SECONDS = 0.5
-
 
 def solve(task: Task, mode: str, *, pins: Pins | None = None,
           options: SolverOptions = SolverOptions(),
@@ -66,9 +62,9 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
     session.add_facts(mutexes)
     emit = emitter(on_event, clock)
     if letter == "O":
-        def probe(seconds: float | None) -> Model | None:
-            return _probe(task, compiled, mutexes, options, seconds, stats)
-        outcome = solve_optimal(session, ground, clock, options, emit, probe)
+        def open_session(kind: str) -> tuple[HorizonSession, GroundTask]:
+            return _side_session(compiled, mutexes, kind, options, stats)
+        outcome = solve_optimal(task, session, ground, clock, options, emit, open_session)
     else:
         outcome = solve_satisficing(task, session, clock, options.max_horizon,
                                     options.s_improve_budget, emit)
@@ -76,23 +72,15 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
     return _checked(task, outcome)
 
 
-def _probe(task: Task, compiled: CompiledTask, mutexes: list[Symbol], options: SolverOptions,
-           seconds: float | None, stats: SolveStats) -> Model | None:
-    """A first plan from mode S (its own Control) within ``seconds``."""
-    probe_stats = SolveStats()
-    session = HorizonSession(compiled, encoding_files("S"), _arguments(options), probe_stats)
-    session.ground_base()
+def _side_session(compiled: CompiledTask, mutexes: list[Symbol], kind: str,
+                  options: SolverOptions, stats: SolveStats) -> tuple[HorizonSession, GroundTask]:
+    """Another Control on the same task (mode O's probe and zero-cost prover),
+    its base grounded; it counts into ``stats`` (time and shots)."""
+    session = HorizonSession(compiled, encoding_files(kind), _arguments(options), stats,
+                             size_stats=False)
+    ground = session.ground_base()
     session.add_facts(mutexes)
-    clock = Clock(seconds)
-    outcome = solve_satisficing(task, session, clock, options.max_horizon,
-                                min(PROBE_IMPROVE_SECONDS, options.s_improve_budget),
-                                lambda kind, horizon, cost: None)
-    stats.ground_seconds += probe_stats.ground_seconds
-    stats.solve_seconds += probe_stats.solve_seconds
-    stats.shots += probe_stats.shots
-    if not outcome.status.has_plan or outcome.cost is None:
-        return None
-    return Model(outcome.plan, (), outcome.cost)
+    return session, ground
 
 
 def _arguments(options: SolverOptions) -> list[str]:

@@ -35,37 +35,51 @@ from vbp_asp.ground_task import GroundTask, landmark_facts
 from vbp_asp.lmcut import lmcut
 from vbp_asp.result import SolveOutcome, Status
 from vbp_asp.solver_common import Clock, Emit, SolverOptions, timed_out
+from vbp_asp.solver_satisficing import polished, solve_satisficing
 from vbp_asp.solver_session import HorizonSession, Model, ShotStatus
+from vbp_asp.task import Task
 
-#: Asks mode S for a plan within the given seconds (None if it finds none).
-Probe = Callable[[float | None], "Model | None"]
+#: Opens another Control on the same task with the encodings of a mode
+#: ("S": the probe, "Z": the zero-cost relaxation), base grounded.
+OpenSession = Callable[[str], "tuple[HorizonSession, GroundTask]"]
+
+#: Improvement budget of the mode-S probe that gives mode O its first plan.
+PROBE_IMPROVE_SECONDS = 0.5
 
 
-def solve_optimal(session: HorizonSession, ground: GroundTask, clock: Clock,
-                  options: SolverOptions, emit: Emit, probe: Probe) -> SolveOutcome:
+def solve_optimal(task: Task, session: HorizonSession, ground: GroundTask, clock: Clock,
+                  options: SolverOptions, emit: Emit, open_session: OpenSession) -> SolveOutcome:
     """Mode O on a session whose ``base`` is grounded (see the module docstring)."""
     bound = lmcut(len(ground.fluents), ground.init, ground.goal, ground.relaxed())
     if bound.value is None:
         return SolveOutcome(Status.UNSOLVABLE, reason="the goal is unreachable even when "
                                                      "deletes are ignored (delete relaxation)")
     session.add_facts(landmark_facts(ground, bound.cuts))
-    search = _Search(session, ground.cost, bound.value, clock, options, emit, probe)
+
+    search = _Search(task, session, ground, bound.value, clock, options, emit, open_session)
     return search.run()
 
 
 class _Search:
     """The state of one mode-O run: incumbent, bounds, the horizon loop."""
 
-    def __init__(self, session: HorizonSession, costs: tuple[int, ...], lower: int,
-                 clock: Clock, options: SolverOptions, emit: Emit, probe: Probe) -> None:
-        self.session, self.costs, self.lower = session, costs, lower
-        self.clock, self.options, self.emit, self.probe = clock, options, emit, probe
-        self.c_min = min(costs, default=1)
-        self.c_max = max(costs, default=1)
+    def __init__(self, task: Task, session: HorizonSession, ground: GroundTask, lower: int,
+                 clock: Clock, options: SolverOptions, emit: Emit,
+                 open_session: OpenSession) -> None:
+        self.task, self.session, self.ground = task, session, ground
+        self.costs, self.lower = ground.cost, lower
+        self.clock, self.options, self.emit = clock, options, emit
+        self.open_session = open_session
+        self.side: HorizonSession | None = None   # the mode-S probe, kept for improving
+        self.zero: HorizonSession | None = None   # the zero-cost relaxation, when needed
+        self.zero_tried: int | None = None        # incumbent cost it last failed to prove
+        self.c_min = min(self.costs, default=1)
+        self.c_max = max(self.costs, default=1)
         self.uniform = self.c_min > 0 and self.c_min == self.c_max
         self.best: Model | None = None
         self.improved_at = 0
         self.probed = False
+        self.interrupted = False
         self.proof_deadline: float | None = None
 
     def run(self) -> SolveOutcome:
@@ -77,10 +91,12 @@ class _Search:
                 outcome = self._improve()
                 if outcome is not None:
                     return outcome
+            self.interrupted = False
             outcome = self._refute()
             if outcome is not None:
                 return outcome
-            self.slice *= 2
+            if self.interrupted:
+                self.slice *= 2  # both ends were too hard for the slice: give more
 
     def _refute(self) -> SolveOutcome | None:
         """One shot at the smallest unrefuted horizon; an outcome if the run ends."""
@@ -96,6 +112,7 @@ class _Search:
                 return None
             if self._out_of_time():
                 return timed_out(self.best, h, "O", self._proven(h))
+            self.interrupted = True
             return None
         # Horizon h is exhausted: no plan within h steps is cheaper than best.
         self.low = h + 1
@@ -118,7 +135,10 @@ class _Search:
         """
         assert self.best is not None
         top = self._step_limit(self.best.cost)
-        if top is None or top <= self.low:
+        if top is None:
+            self._side_improve()
+            return self._zero_proof()
+        if top <= self.low:
             return None
         h = min(top, self.options.max_horizon)
         self.session.select(h)
@@ -136,6 +156,37 @@ class _Search:
         return SolveOutcome(Status.SOLVED_OPTIMALLY, self.best.plan, self.best.cost, optimal=True,
                             proof=f"optimal: no plan with cost < {self.best.cost} within {top} "
                                   f"steps (c_min={self.c_min})")
+
+    def _zero_proof(self) -> SolveOutcome | None:
+        """With zero-cost actions: refute "cost < U" in the zero-cost relaxation
+        (``zero_relaxed.lp``), whose horizon counts positive-cost actions only."""
+        assert self.best is not None
+        cost = self.best.cost
+        positive = [c for c in self.costs if c > 0]
+        if self.c_min < 0 or not positive or self.zero_tried == cost:
+            return None
+        c_pos = min(positive)
+        layers = (cost - 1) // c_pos
+        if layers > self.options.max_horizon:
+            return None
+        if self.zero is None:
+            self.zero, _ = self.open_session("Z")
+        self.zero.extend_to(layers)
+        self.emit("zero-relaxation", layers, cost)
+        shot = self.zero.solve(optimize=False, bound=cost - 1,
+                               time_limit=self._time_limit(self.slice))
+        if shot.status is ShotStatus.INTERRUPTED:
+            return timed_out(self.best, self.low, "O", self._proven(self.low)) \
+                if self._out_of_time() else None
+        if shot.status is not ShotStatus.UNSAT:
+            self.zero_tried = cost  # the relaxation has a cheaper model: no proof for U
+            return None
+        return SolveOutcome(
+            Status.SOLVED_OPTIMALLY, self.best.plan, cost, optimal=True,
+            proof=f"optimal: no plan with cost < {cost}, even when every run of zero-cost "
+                  f"actions is relaxed (deletes and negative preconditions ignored within "
+                  f"it) and at most {layers} positive-cost actions are allowed "
+                  f"(cheapest positive cost {c_pos})")
 
     def _out_of_time(self) -> bool:
         return self.clock.expired() or self._proof_time_over()
@@ -173,11 +224,31 @@ class _Search:
         return self.best is None and not self.probed and not self.clock.expired()
 
     def _run_probe(self, horizon: int) -> None:
+        """A first plan from mode S (exists-step, its own Control)."""
         self.probed = True
         self.emit("probe", horizon, None)
-        model = self.probe(self.clock.remaining())
-        if model is not None:
-            self._offer(model, horizon)
+        self.side, _ = self.open_session("S")
+        outcome = solve_satisficing(self.task, self.side, Clock(self.clock.remaining()),
+                                    self.options.max_horizon,
+                                    min(PROBE_IMPROVE_SECONDS, self.options.s_improve_budget),
+                                    lambda kind, h, cost: None)
+        if outcome.status.has_plan and outcome.cost is not None:
+            self._offer(Model(outcome.plan, (), outcome.cost), horizon)
+
+    def _side_improve(self) -> None:
+        """One improvement shot on the probe's exists-step Control, one horizon up
+        when it is exhausted (used when no step bound exists)."""
+        if self.side is None or self.best is None or self.best.cost <= 0:
+            return
+        if self.side.horizon >= self.options.max_horizon:
+            return
+        shot = self.side.solve(optimize=True, bound=self.best.cost - 1,
+                               time_limit=self._time_limit(self.slice))
+        if shot.model is not None:
+            plan = polished(self.task, shot.model)
+            self._offer(plan, self.low)
+        if shot.status is not ShotStatus.INTERRUPTED:
+            self.side.extend_to(self.side.horizon + 1)
 
     # -- proofs ---------------------------------------------------------------------
 

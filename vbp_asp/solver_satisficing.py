@@ -6,7 +6,8 @@ The driver grows the horizon until the first one with a plan (without
 optimization); when refuting a horizon takes longer than a time slice, larger
 horizons are tried alongside (:func:`_first_plan`). It then shortens that plan by greedy action elimination
 (:mod:`vbp_asp.elimination`), then minimizes cost at that horizon under the
-bound ``cost < current`` for at most ``improve_budget`` seconds. Measured on the
+bound ``cost < current``, then at the next horizons, for at most
+``improve_budget`` seconds (or until two horizons in a row bring nothing). Measured on the
 kitchen views and the IPC regression set, exists-step needs 2-4x fewer steps
 than forall-step (``parallel.lp``) and finds the first plan several times faster.
 """
@@ -25,6 +26,8 @@ FIRST_SLICE = 0.25
 SLICE_GROWTH = 1.5
 GAMMA = 0.6
 MAX_OPEN = 3
+#: Cost improvement stops after this many exhausted horizons without a cheaper plan.
+STALE_HORIZONS = 2
 
 
 def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_horizon: int,
@@ -38,16 +41,28 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
     best = polished(task, model)
     emit("plan", h, best.cost)
     proof = f"first plan at horizon {h}"
-    budget = clock.limit(improve_budget)
-    if budget is not None and budget > 0 and best.cost > 0:
+    # Improve: minimize cost under "cost < best" at h, then at h+1, ... (larger
+    # horizons hold more plans) until the budget is spent or STALE_HORIZONS
+    # horizons in a row were exhausted without a cheaper plan.
+    deadline = Clock(improve_budget)
+    stale = 0
+    while best.cost > 0 and h < max_horizon and stale < STALE_HORIZONS:
+        budget = clock.limit(deadline.remaining())
+        if budget is None or budget <= 0:
+            break
         better = session.solve(optimize=True, bound=best.cost - 1, time_limit=budget)
+        stale += 1
         if better.model is not None:
             improved = polished(task, better.model)
             if improved.cost < best.cost:
                 best = improved
+                stale = 0
                 emit("plan", h, best.cost)
-        if better.status in (ShotStatus.UNSAT, ShotStatus.OPTIMAL):
-            proof += f"; no cheaper plan within {h} steps"
+        if better.status is ShotStatus.INTERRUPTED:
+            break
+        proof = f"first plan at horizon {first[0]}; no cheaper plan within {h} steps"
+        h += 1
+        session.extend_to(h)
     return SolveOutcome(Status.SOLVED, best.plan, best.cost, optimal=False, proof=proof)
 
 

@@ -58,9 +58,12 @@ class HorizonSession:
     """A clingo Control holding base, step(1..h) and check(0..h) of one task."""
 
     def __init__(self, compiled: CompiledTask, encodings: Sequence[Path],
-                 arguments: Sequence[str], stats: SolveStats) -> None:
+                 arguments: Sequence[str], stats: SolveStats, size_stats: bool = True) -> None:
+        """``stats`` collects times and shots; with ``size_stats`` also the horizon
+        and the ground program size (off for side sessions sharing ``stats``)."""
         self._ctl = clingo.Control(list(arguments), logger=_log_clingo, message_limit=20)
         self._stats = stats
+        self._size_stats = size_stats
         self.horizon = -1   # the horizon being solved
         self.grounded = -1  # the largest grounded horizon
         self._costs: dict[clingo.Symbol, int] = {}
@@ -126,7 +129,8 @@ class HorizonSession:
             if t > 0:
                 self._ctl.assign_external(Function("inactive", [Number(t)]), t > horizon)
         self.horizon = horizon
-        self._stats.horizon = max(self._stats.horizon, horizon)
+        if self._size_stats:
+            self._stats.horizon = max(self._stats.horizon, horizon)
 
     def _ground(self, parts: list[tuple[str, list[clingo.Symbol]]]) -> None:
         started = time.monotonic()
@@ -173,6 +177,8 @@ class HorizonSession:
         return ShotResult(ShotStatus.SAT, model)
 
     def _record_size(self) -> None:
+        if not self._size_stats:
+            return
         lp = self._ctl.statistics.get("problem", {}).get("lp", {})
         self._stats.ground_rules = int(lp.get("rules", 0))
         self._stats.ground_atoms = int(lp.get("atoms", 0))
