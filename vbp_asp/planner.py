@@ -38,6 +38,9 @@ log = logging.getLogger(__name__)
 
 MODE_LETTERS = frozenset("SO")
 
+#: Seconds before the deadline at which a solver call counts as stopped by time.
+_DEADLINE_SLACK = 0.25
+
 #: Called with each view's record as soon as the view is solved.
 ViewCallback = Callable[[ViewResult], None]
 
@@ -145,9 +148,9 @@ def _solve_view(task: Task, view: View, mode: str, pins: Pins, options: PlanOpti
     """Solve one filtered view; view 1 first tries the cheap unsolvability proofs.
 
     Under a time limit an ``O`` view first gets a quick ``S`` plan (with a
-    quarter of the remaining time at most), so that a proof that does not finish
-    in time still leaves a plan: the result then says that optimality was not
-    proven.
+    quarter of the remaining time at most), so that a search that runs out of
+    time without a plan still leaves one: the result then says that optimality
+    was not proven.
     """
     if view.index == 1:
         proof = analyse_goal(task)
@@ -162,6 +165,8 @@ def _solve_view(task: Task, view: View, mode: str, pins: Pins, options: PlanOpti
     outcome = solve(task, mode, pins=pins, options=_solver_options(options, _remaining(deadline)))
     if outcome.status.has_plan or fallback is None or not fallback.status.has_plan:
         return outcome
+    if _remaining(deadline) > _DEADLINE_SLACK:
+        return outcome  # O stopped for another reason than time (e.g. the horizon cap)
     return replace(fallback, proof=(f"mode O found no plan in time ({outcome.reason}); "
                                     f"plan from mode S, optimality not proven"),
                    stats=outcome.stats)

@@ -8,19 +8,17 @@ editable install it is found beside the package. The folder deliberately has no
 
 from __future__ import annotations
 
-import importlib.resources
+import importlib.util
 from pathlib import Path
 
 
 def encodings_dir() -> Path:
     """The directory holding the ``.lp`` encodings."""
-    try:
-        found = importlib.resources.files("vbp_asp.encodings_data")
-        path = Path(str(found))
-        if path.is_dir():
-            return path
-    except ModuleNotFoundError:
-        pass
+    spec = importlib.util.find_spec("vbp_asp.encodings_data")
+    if spec is not None and spec.submodule_search_locations:
+        for location in spec.submodule_search_locations:
+            if Path(location, "transition.lp").is_file():
+                return Path(location)
     return Path(__file__).resolve().parent.parent / "encodings"
 
 
