@@ -1,6 +1,6 @@
 % reachability.lp -- program part `base`: delete-relaxed reachability and the initial state.
 %
-% Reads (facts and schema rules written by vbp_asp/compiler.py):
+% Reads:  (facts and schema rules written by vbp_asp/compiler.py)
 %   init(F)    fluent atom F is true in the initial state
 %   poss(A)    action instance A is delete-relaxed reachable (one rule per schema)
 %   add(A,F)   A adds fluent F

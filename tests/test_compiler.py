@@ -35,7 +35,7 @@ BLOCKS = """
 """
 BLOCKS_PROBLEM = """
 (define (problem p) (:domain blocks) (:objects a b c - block)
-  (:init (clear a) (clear b) (ontable a) (ontable b) (handempty) (on c a))
+  (:init (clear a) (clear b) (clear c) (ontable a) (ontable b) (handempty))
   (:goal (and (on a b))))
 """
 
@@ -69,14 +69,14 @@ def test_symbols_follow_the_naming_scheme() -> None:
 
 def test_facts_cover_types_init_and_goal() -> None:
     facts = {str(s) for s in compile_task(blocks()).facts}
-    assert {'type("block","a")', 'type("object","a")', 'init(f("on","c","a"))',
-            'init(f("handempty"))', 'goal(f("on","a","b"))'} <= facts
+    assert {'type("block","a")', 'type("object","a")',
+            'init(f("clear","c"))', 'init(f("handempty"))', 'goal(f("on","a","b"))'} <= facts
     assert not any(f.startswith("static(") for f in facts)  # every predicate is a fluent
 
 
 def test_poss_holds_exactly_the_relaxed_reachable_instances() -> None:
     atoms = ground(blocks())
-    # c is on a and nothing unstacks it: holding(c) is unreachable, so no stack(c, _).
+    # c is not on the table and nothing else picks it up: holding(c) is unreachable.
     assert signature(atoms, "poss") == {
         'poss(act("pickup","a"))', 'poss(act("pickup","b"))',
         'poss(act("stack","a","b"))', 'poss(act("stack","a","c"))',
@@ -95,10 +95,14 @@ def test_effects_preconditions_and_unit_costs_per_instance() -> None:
 
 
 def test_relevance_keeps_only_actions_that_can_matter() -> None:
-    atoms = ground(blocks())
-    # stack(b, _) adds nothing the goal (on a b) or a relevant precondition needs.
-    assert signature(atoms, "candidate") == {
-        'candidate(act("pickup","a"))', 'candidate(act("stack","a","b"))'}
+    domain = BLOCKS.replace("(handempty))", "(handempty) (shiny ?x - block))", 1).replace(
+        "(:action pickup", "(:action polish :parameters (?x - block) :precondition (clear ?x)"
+        " :effect (shiny ?x))\n  (:action pickup")
+    atoms = ground(parse_task(domain, BLOCKS_PROBLEM))
+    assert 'poss(act("polish","a"))' in atoms
+    # polish adds only shiny, which no goal or relevant precondition mentions.
+    assert not any("polish" in a for a in signature(atoms, "candidate"))
+    assert len(signature(atoms, "candidate")) == 6
 
 
 def test_pins_prune_the_grounding() -> None:
@@ -225,8 +229,9 @@ def test_every_encoding_opens_with_a_comment_naming_its_predicates() -> None:
 def test_derived_facts_give_the_action_order_and_landmarks() -> None:
     task = blocks()
     facts = {str(s) for s in derived_facts(task, compile_task(task), "O")}
-    assert {'aid(act("pickup","a"),1)', 'aid(act("stack","a","b"),2)',
-            'lmcut(1)', 'lmcut(2)', 'lm_disjoint'} <= facts
+    # Ordered by relaxed layer (pickups at 0, stacks at 1), then by symbol.
+    assert {'aid(act("pickup","a"),1)', 'aid(act("pickup","b"),2)',
+            'aid(act("stack","a","b"),3)', 'lmcut(1)', 'lmcut(2)', 'lm_disjoint'} <= facts
     assert 'first(f("holding","a"),act("pickup","a"))' in facts
     assert 'next(f("holding","a"),act("pickup","a"),act("stack","a","b"))' in facts
 

@@ -29,6 +29,9 @@ from vbp_asp.task import GroundAction, Literal
 
 log = logging.getLogger(__name__)
 
+#: Seconds per wait on a running solve (bounds the delay of a signal).
+_WAIT_SLICE = 0.1
+
 
 class ShotStatus(Enum):
     """How one solve call ended."""
@@ -159,10 +162,20 @@ class HorizonSession:
             found.append(self._read_model(model))
 
         started = time.monotonic()
+        deadline = None if time_limit is None else started + time_limit
         with self._ctl.solve(on_model=on_model, async_=True) as handle:  # type: ignore[union-attr]
-            finished = handle.wait(time_limit) if time_limit is not None else handle.wait()
-            if not finished:
-                handle.cancel()
+            # Wait in short slices: Python handles signals (Ctrl-C, SIGTERM) only
+            # between calls, so one long wait would delay an interruption.
+            finished = False
+            try:
+                while not finished:
+                    left = _WAIT_SLICE if deadline is None else min(_WAIT_SLICE, deadline - time.monotonic())
+                    if left <= 0:
+                        break
+                    finished = handle.wait(left)
+            finally:
+                if not finished:
+                    handle.cancel()
             result = handle.get()
         self._stats.solve_seconds += time.monotonic() - started
         self._stats.shots += 1
