@@ -48,7 +48,7 @@ def test_catalog_holds_the_papers_goals_in_order() -> None:
     assert cat.views.views[-1].predicates == frozenset(cat.scene.predicates)
 
 
-@pytest.mark.parametrize("modes", ["SSO", "OSO"])
+@pytest.mark.parametrize("modes", ["S", "OSO"])  # the default modes and the paper's best
 @pytest.mark.parametrize("goal_id", PAPER_IDS)
 def test_every_goal_meets_its_expectation(goal_id: str, modes: str) -> None:
     cat = catalog()
