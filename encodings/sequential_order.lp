@@ -1,17 +1,25 @@
-% sequential_order.lp -- program part `step(t)` for mode O: canonical order of
-% independent neighbours (symmetry breaking, sound).
+% sequential_order.lp -- mode O: canonical order of independent neighbours
+% (symmetry breaking, sound), switched on by the driver when proofs get hard.
 %
 % Two consecutive actions A (step t-1) and B (step t) are independent when
 % neither changes (adds or deletes) a fluent the other one mentions in a
 % precondition and they change no common fluent: then B,A is executable too and
-% reaches the same state at the same cost. Among all plans that differ only by
-% such swaps the one that is smallest in the action order aid/2 has no
-% independent pair with aid(B) < aid(A), so forbidding that pattern loses no plan
-% cost. The encoding is linear: per step one #sum over the action ids.
-% Reads:  occurs/2, pre/2, npre/2, added/2, deleted/2, used/1, aid(A,I) (a distinct
-%         positive integer per reachable action, added by the driver / compiler).
+% reaches the same state at the same cost. Among the plans that differ only by
+% such swaps the one smallest in the action order aid/2 has no independent pair
+% with aid(B) < aid(A) (bubble sort), so forbidding that pattern loses no plan
+% and no cost: each class of plans equal up to commuting actions keeps one member.
+% Measured: refuting horizons of the pinned kitchen views gets 5-20x faster, while
+% on IPC tasks whose first plan is optimal it slows solving down 1-3x; hence the
+% external order_on, false until a refutation shot of the driver times out.
+% Reads:  occurs/2, pre/2, npre/2, added/2, deleted/2, used/1, aid(A,I) (distinct
+%         positive integers per candidate action, from the driver), order_pairs (from
+%         the driver for small tasks: one constraint per pair of actions, which
+%         propagates better; otherwise one #sum per step, linear in the actions).
 % Writes: changed(F,t), mentions(F,t), depends(t) (B at t is not independent of
-%         the action at t-1).
+%         the action at t-1), the external order_on.
+
+#defined order_pairs/0.
+#external order_on.
 
 #program step(t).
 
@@ -24,5 +32,7 @@ depends(t) :- t > 1, changed(F,t-1), mentions(F,t).
 depends(t) :- t > 1, mentions(F,t-1), changed(F,t).
 depends(t) :- t > 1, changed(F,t-1), changed(F,t).
 
-:- used(t), t > 1, not depends(t),
+:- order_on, order_pairs, t > 1, occurs(A,t-1), occurs(B,t), aid(A,I), aid(B,J), J < I,
+   not depends(t).
+:- order_on, not order_pairs, used(t), t > 1, not depends(t),
    #sum { I,A,1 : occurs(A,t-1), aid(A,I) ; -I,B,2 : occurs(B,t), aid(B,I) } > 0.

@@ -1,7 +1,7 @@
 % transition.lp -- program part `step(t)`: the state transition from t-1 to t.
 %
-% Shared by the sequential (mode O) and the parallel (mode S) encodings; which
-% sets of actions may occur together is decided by sequential.lp / parallel.lp.
+% Used by mode O with sequential.lp, which decides which actions occur (mode S's
+% exists_step.lp has its own transition rules).
 % Reads:  occurs(A,t) (chosen there), pre/2, npre/2, add/2, del/2, cost/2, holds/2.
 %         del(A,F) is the *effective* delete: the compiler omits deletes that the
 %         same instance also adds (PDDL: add wins), so add/2 and del/2 are disjoint.

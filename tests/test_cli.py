@@ -83,6 +83,24 @@ def test_validate_rejects_a_broken_plan(lamp, tmp_path, capsys) -> None:
     assert "plan invalid" in capsys.readouterr().err
 
 
+def test_validate_points_at_the_failing_step(lamp, tmp_path, capsys) -> None:
+    domain, problem = lamp()
+    bad = tmp_path / "bad.plan"
+    bad.write_text("; a comment line\n(switch_on a)\n\n  (heat a)\n  (cool a)\n")
+    assert main(["validate", domain, problem, str(bad)]) == exitcodes.PLAN_INVALID
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"{bad}:5:3: error: plan invalid: step 3 (cool a)")
+
+
+def test_validate_points_at_the_last_step_when_the_goal_is_missed(lamp, tmp_path, capsys) -> None:
+    domain, problem = lamp()
+    short = tmp_path / "short.plan"
+    short.write_text("(switch_on a)\n; cost = 1 (unit cost)\n")
+    assert main(["validate", domain, problem, str(short)]) == exitcodes.PLAN_INVALID
+    err = capsys.readouterr().err
+    assert err.startswith(f"{short}:1:1: error: plan invalid: goal literal")
+
+
 @pytest.mark.parametrize("argv, code, message", [
     (["plan", "nope.pddl", "nope.pddl"], exitcodes.INPUT_ERROR, "nope.pddl:1:1: error: no such file 'nope.pddl'"),
     (["plan"], exitcodes.INPUT_ERROR, "error: the following arguments are required: domain, problem"),

@@ -237,6 +237,7 @@ def test_the_timeout_is_honoured() -> None:
                                                        marks=pytest.mark.slow)])
 def test_zero_cost_elevators_reach_the_reference_optimum(name: str, optimum: int) -> None:
     task = bench_task(name)
-    outcome = solve(task, "O", options=SolverOptions(timeout=120))
+    # instance-1 needs 25-110 s on a loaded 2-core machine (finding cost 42 is the slow part).
+    outcome = solve(task, "O", options=SolverOptions(timeout=300))
     assert outcome.cost == replay(task, outcome.plan) == optimum
     assert outcome.status is Status.SOLVED_OPTIMALLY, outcome.proof

@@ -191,6 +191,8 @@ def _main(argv: Sequence[str] | None) -> int:
     except SystemExit as exc:  # --help / --version
         return int(exc.code or 0)
     _configure_logging(args.quiet)
+    # In process (tests, embedding) nothing may end the process: see vbp_asp.deadline.
+    args.in_process = argv is not None
     from vbp_asp import commands  # deferred: keeps --help fast
 
     handlers = {

@@ -10,18 +10,20 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from pathlib import Path
 
 from vbp_asp import exitcodes
 from vbp_asp.atomic import write_atomic
 from vbp_asp.catalog import CatalogRun, export_file_name, load_catalog, run_catalog
+from vbp_asp.deadline import hard_deadline
 from vbp_asp.errors import OptionError, SourcePos
 from vbp_asp.loader import load_task
 from vbp_asp.pinfile import offer_to_json, read_offer
-from vbp_asp.planfile import format_plan, parse_plan
+from vbp_asp.planfile import format_plan, parse_plan_positions
 from vbp_asp.planner import PlanOptions, ViewProgram, expand_modes, plan_task, view_program
 from vbp_asp.report import result_json, table, view_progress
-from vbp_asp.result import ViewResult
+from vbp_asp.result import PlanResult, Status, ViewResult
 from vbp_asp.solver import SolverOptions, solve
 from vbp_asp.textfile import read_text
 from vbp_asp.validate import validate_plan
@@ -38,27 +40,49 @@ def _err(text: str) -> None:
 
 
 def run_plan(args: argparse.Namespace) -> int:
-    """``vbp-asp plan``: plan one problem, print the IPC plan (or JSON)."""
-    task = load_task(args.domain, args.problem)
-    views = load_views(args.views, task) if args.views else single_view(task)
-    options = _plan_options(args)
-    expand_modes(options.modes, len(views.views))
-    keep = Path(args.keep_programs) if args.keep_programs else None
-    if keep is not None:
-        keep.mkdir(parents=True, exist_ok=True)
+    """``vbp-asp plan``: plan one problem, print the IPC plan (or JSON).
 
-    def on_view(record: ViewResult) -> None:
+    In a real process the whole run, loading included, is watched by
+    :func:`vbp_asp.deadline.hard_deadline`, so ``--timeout`` holds even while
+    clingo grounds a big program.
+    """
+    started = time.monotonic()
+    records: list[ViewResult] = []
+
+    def expired() -> int:
+        reason = (f"the time limit of {args.timeout:g}s ran out in view {len(records) + 1} "
+                  f"while clingo was grounding (grounding cannot be interrupted)")
+        result = PlanResult(Status.TIMEOUT, reason=reason, views=list(records),
+                            seconds=time.monotonic() - started)
+        if args.json:
+            print(json.dumps(result_json(result), indent=2))
         if not args.quiet:
-            _err(view_progress(record, len(views.views)))
+            _err(f"status: timeout: {reason} ({result.seconds:.2f}s)")
+        return exitcodes.TIMEOUT
 
-    def on_program(program: ViewProgram, record: ViewResult) -> None:
-        if keep is None:
-            return
-        stem = keep / f"view-{program.index}"
-        write_atomic(f"{stem}.pins.json", json.dumps(offer_to_json(program.offer), indent=2))
-        write_atomic(f"{stem}.lp", program.text(max(1, record.outcome.stats.horizon)))
+    with hard_deadline(args.timeout, expired, enabled=not args.in_process) as deadline:
+        task = load_task(args.domain, args.problem)
+        views = load_views(args.views, task) if args.views else single_view(task)
+        options = _plan_options(args)
+        expand_modes(options.modes, len(views.views))
+        keep = Path(args.keep_programs) if args.keep_programs else None
+        if keep is not None:
+            keep.mkdir(parents=True, exist_ok=True)
 
-    result = plan_task(task, views, options, on_view=on_view, on_program=on_program)
+        def on_view(record: ViewResult) -> None:
+            records.append(record)
+            if not args.quiet:
+                _err(view_progress(record, len(views.views)))
+
+        def on_program(program: ViewProgram, record: ViewResult) -> None:
+            if keep is None:
+                return
+            stem = keep / f"view-{program.index}"
+            write_atomic(f"{stem}.pins.json", json.dumps(offer_to_json(program.offer), indent=2))
+            write_atomic(f"{stem}.lp", program.text(max(1, record.outcome.stats.horizon)))
+
+        result = plan_task(task, views, options, on_view=on_view, on_program=on_program)
+        deadline.finish()
     if args.json:
         print(json.dumps(result_json(result), indent=2))
     if result.status.has_plan:
@@ -131,8 +155,10 @@ def run_compile(args: argparse.Namespace) -> int:
     program = view_program(task, views.views[index - 1], offer, mode)
     horizon = args.horizon
     if horizon is None:
+        # Mode S: the first horizon with a plan (the makespan), not wherever the
+        # time-bounded cost improvement stopped, so the program is reproducible.
         outcome = solve(program.filtered.task, mode, pins=program.pins,
-                        options=SolverOptions(timeout=args.timeout))
+                        options=SolverOptions(timeout=args.timeout, s_improve_budget=0.0))
         if not outcome.status.has_plan:
             _err(f"note: the view has no plan ({outcome.status}: {outcome.reason}); "
                  f"writing it at horizon {max(1, outcome.stats.horizon)}")
@@ -148,13 +174,19 @@ def run_compile(args: argparse.Namespace) -> int:
 def run_validate(args: argparse.Namespace) -> int:
     """``vbp-asp validate``: simulate a plan on the full task."""
     task = load_task(args.domain, args.problem)
-    plan = parse_plan(read_text(args.plan), args.plan)
+    steps = parse_plan_positions(read_text(args.plan), args.plan)
+    plan = [step for step, _ in steps]
     report = validate_plan(task, plan)
     if report.valid:
         kind = "unit cost" if task.unit_cost else "general cost"
         print(f"plan valid: {len(plan)} steps, cost = {report.cost} ({kind})")
         return exitcodes.SOLVED
-    print(f"{SourcePos(args.plan, 1, 1)}: error: plan invalid: {report.message}", file=sys.stderr)
+    # The failing step's position; a missed goal points at the last step (or 1:1).
+    if report.step is not None:
+        where = steps[report.step - 1][1]
+    else:
+        where = steps[-1][1] if steps else SourcePos(args.plan, 1, 1)
+    print(f"{where}: error: plan invalid: {report.message}", file=sys.stderr)
     return exitcodes.PLAN_INVALID
 
 

@@ -33,6 +33,10 @@ Pins (MODIFY's restriction, :data:`vbp_asp.task.Pins`): a pinned schema gets one
 ``poss`` rule per partial grounding with the bound parameters replaced by
 constants, so the restriction prunes grounding; a schema pinned to the empty set
 gets no ``poss`` rule at all.
+
+The solver driver adds more facts once ``base`` is grounded (action order,
+mutex groups, landmarks: :func:`derived_facts`); :func:`compile_program_text`
+bundles everything into one program for plain clingo.
 """
 
 from __future__ import annotations
@@ -53,7 +57,7 @@ from vbp_asp.task import Action, Atom, Literal, Pins, Task, is_variable
 #: Encoding files per mode letter, in load order (all under ``encodings/``).
 _ENCODINGS: Mapping[str, tuple[str, ...]] = {
     "O": ("reachability.lp", "relevance.lp", "transition.lp", "sequential.lp",
-          "goal_count.lp", "landmarks.lp", "mutex.lp", "goal.lp"),
+          "sequential_order.lp", "goal_count.lp", "landmarks.lp", "mutex.lp", "goal.lp"),
     "S": ("reachability.lp", "relevance.lp", "exists_step.lp", "mutex.lp", "goal.lp"),
     # Not a planning mode: mode O's relaxation for proofs with zero-cost actions.
     "Z": ("reachability.lp", "relevance.lp", "zero_relaxed.lp", "mutex.lp"),
@@ -117,12 +121,15 @@ def compile_program_text(task: Task, pins: Pins | None = None, mode: str = "O",
                          max_horizon: int = 200) -> str:
     """A self-contained program for plain clingo with its built-in incmode.
 
-    ``python -m clingo $(encoding_files(mode)) view.lp`` grows the horizon until
-    the first one with a plan (``istop="SAT"``) and optimizes cost there; for a
-    unit-cost task in mode ``O`` that optimum is the optimal plan cost (with
-    general costs it is the first horizon's optimum only; :func:`vbp_asp.solver.solve`
-    goes on to prove it). The facts the driver derives after grounding ``base``
-    (action order, LM-cut landmarks) are computed here by grounding ``base`` once.
+    ``clingo $(encoding_files(mode)) view.lp`` grows the horizon until the first
+    one with a plan (``istop="SAT"``) and optimizes cost there; for a unit-cost
+    task in mode ``O`` that optimum is the optimal plan cost (with general costs
+    it is the first horizon's optimum only; :func:`vbp_asp.solver.solve` goes on
+    to prove it). Any clingo Application that keeps clingo's own ``main`` runs the
+    incmode loop (the ``clingo`` binary, or a three-line
+    ``clingo.application.Application``); pyclingo's ``python -m clingo`` replaces
+    ``main`` by "ground base, solve" and does not. The facts the driver derives
+    after grounding ``base`` are computed here by grounding ``base`` once.
     """
     letter = mode.strip().upper()
     compiled = compile_task(task, pins)

@@ -40,11 +40,21 @@ def parse_plan(text: str, path: str) -> tuple[GroundAction, ...]:
     Raises :class:`PddlSyntaxError` at the first malformed line, positioned at
     the offending character (1-based line and column).
     """
-    steps: list[GroundAction] = []
+    return tuple(step for step, _ in parse_plan_positions(text, path))
+
+
+def parse_plan_positions(text: str, path: str) -> tuple[tuple[GroundAction, SourcePos], ...]:
+    """Like :func:`parse_plan`, each step with the position of its ``(``.
+
+    The validator's verdict names a step by index; this maps it back to the
+    line and column of the plan file, so ``vbp-asp validate`` can point there.
+    """
+    steps: list[tuple[GroundAction, SourcePos]] = []
     for number, raw in enumerate(text.splitlines(), start=1):
         line = raw.split(";", 1)[0]
         if line.strip():
-            steps.append(_parse_step(line, SourcePos(path, number, 1)))
+            start = SourcePos(path, number, 1)
+            steps.append((_parse_step(line, start), SourcePos(path, number, line.index("(") + 1)))
     return tuple(steps)
 
 

@@ -37,6 +37,7 @@ from vbp_asp.validate import validate_plan
 
 __all__ = ["SolverEvent", "SolverOptions", "solve"]
 
+
 def solve(task: Task, mode: str, *, pins: Pins | None = None,
           options: SolverOptions = SolverOptions(),
           on_event: EventCallback | None = None) -> SolveOutcome:

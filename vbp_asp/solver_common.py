@@ -24,8 +24,9 @@ class SolverOptions:
     - ``threads``: clasp's ``--parallel-mode``.
     - ``clingo_args``: passed to ``clingo.Control`` after the driver's own
       arguments, so they override them (e.g. ``("--configuration=handy",)``).
-    - ``s_improve_budget``: seconds mode S spends minimizing cost at the first
-      horizon with a plan.
+    - ``s_improve_budget``: at most this many seconds mode S spends minimizing
+      cost after its first plan (it spends about twice the time that first plan
+      took, at least 0.25 s).
     - ``o_incumbent_after``: seconds mode O searches its horizons before it asks
       the fast mode-S encoding for a first plan (an upper bound that prunes the
       rest of the search and is returned if the proof does not finish).
@@ -43,15 +44,17 @@ class SolverOptions:
     threads: int = 1
     clingo_args: tuple[str, ...] = ()
     s_improve_budget: float = 2.0
-    o_incumbent_after: float = 0.5
+    o_incumbent_after: float = 0.25
     o_proof_budget: float | None = None
     zero_cost_slack: int = 10
 
 
 @dataclass(frozen=True)
 class SolverEvent:
-    """Progress: ``kind`` is "horizon" (about to solve it), "plan" (a better plan)
-    or "probe" (mode O asks mode S for a first plan); ``seconds`` since the call."""
+    """Progress: ``kind`` is "horizon" (about to solve it), "plan" (a better plan),
+    "probe" (mode O asks mode S for a first plan) or "zero-relaxation" (mode O's
+    proof attempt with zero-cost actions, ``horizon`` = positive-cost steps);
+    ``seconds`` since the call."""
 
     kind: str
     horizon: int

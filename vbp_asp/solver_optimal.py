@@ -7,29 +7,43 @@ under the bound ``cost <= U-1`` (clingo's ``--opt-mode=opt,U-1``) and finding
 nothing shows that no plan of at most h steps is cheaper than the incumbent U.
 
 1. LM-cut on the grounded delete relaxation gives a lower bound L on every
-   plan's cost, and its cuts become landmark constraints (``landmarks.lp``).
-   No plan has fewer than ceil(L / c_max) steps: the horizon starts there.
-2. Horizons grow one by one, optimizing where a plan exists. If no plan has
-   appeared after ``o_incumbent_after`` seconds, mode S (exists-step, a separate
-   Control) is asked for one: its cost U bounds the rest of the search.
-3. U is proven optimal when
+   plan's cost; its cuts become landmark constraints (``landmarks.lp``) and the
+   verified mutex groups redundant constraints (``mutex.lp``). No plan has
+   fewer than ceil(L / c_max) steps: the horizon starts there.
+2. The smallest unrefuted horizon ``low`` is solved, one horizon at a time
+   (optimizing where a plan exists). If no plan has appeared within
+   ``o_incumbent_after`` seconds, mode S (exists-step, a separate Control) is
+   asked for one: its cost U bounds all further search.
+3. With an incumbent U, rounds alternate between an *improvement* shot at the
+   largest horizon that can hold a cheaper plan, floor((U-1)/c_min), and a
+   *refutation* shot at ``low``, each within a time slice that doubles when
+   both stay unfinished. The first time a refutation shot runs out of time,
+   the ordering symmetry of independent neighbours is broken
+   (``sequential_order.lp``).
+4. U is proven optimal when
    - U <= L (the LM-cut bound), or
-   - all actions cost the same c > 0 and a plan was found at horizon h after
-     every smaller horizon was refuted (so U = c*h), or
-   - horizon floor((U-1)/c_min) is refuted under the bound, c_min > 0 being the
-     cheapest action: a cheaper plan cannot have more steps.
-4. With zero-cost actions no step bound exists: unless LM-cut closes the gap,
-   the horizon grows until ``zero_cost_slack`` horizons brought nothing cheaper,
-   and the result says "minimal cost among plans of at most H steps".
+   - all actions cost the same c > 0 and a plan was found at horizon ``low``
+     (every smaller horizon is refuted, so U = c * low), or
+   - the improvement shot at floor((U-1)/c_min) finishes, or the refutation
+     reaches that horizon (c_min > 0: a cheaper plan cannot have more steps).
+5. With zero-cost actions (c_min = 0) no step bound exists. The proof then
+   uses the relaxation of ``zero_relaxed.lp``: its horizon counts positive-cost
+   actions only (at most floor((U-1)/c+) with c+ the cheapest positive cost)
+   and each run of zero-cost actions is relaxed, so "no relaxed model cheaper
+   than U" is a global proof. If the relaxation has cheaper models, refutation
+   goes on until ``zero_cost_slack`` horizons brought nothing cheaper and the
+   result says "minimal cost among plans of at most H steps".
 
 When time (or ``o_proof_budget``) runs out the best plan is returned as
-``solved`` together with the bound that was proven.
+``solved`` together with the lower bound that was proven.
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable
+
+from clingo import Function
 
 from vbp_asp.ground_task import GroundTask, landmark_facts
 from vbp_asp.lmcut import lmcut
@@ -45,6 +59,9 @@ OpenSession = Callable[[str], "tuple[HorizonSession, GroundTask]"]
 
 #: Improvement budget of the mode-S probe that gives mode O its first plan.
 PROBE_IMPROVE_SECONDS = 0.5
+#: Up to this many candidate actions, sequential_order.lp uses one constraint per
+#: pair of actions (stronger propagation) instead of one sum per step.
+ORDER_PAIRS_MAX = 64
 
 
 def solve_optimal(task: Task, session: HorizonSession, ground: GroundTask, clock: Clock,
@@ -55,6 +72,8 @@ def solve_optimal(task: Task, session: HorizonSession, ground: GroundTask, clock
         return SolveOutcome(Status.UNSOLVABLE, reason="the goal is unreachable even when "
                                                      "deletes are ignored (delete relaxation)")
     session.add_facts(landmark_facts(ground, bound.cuts))
+    if len(ground.actions) <= ORDER_PAIRS_MAX:
+        session.add_facts([Function("order_pairs")])
 
     search = _Search(task, session, ground, bound.value, clock, options, emit, open_session)
     return search.run()
@@ -80,6 +99,7 @@ class _Search:
         self.improved_at = 0
         self.probed = False
         self.interrupted = False
+        self.ordered = False
         self.proof_deadline: float | None = None
 
     def run(self) -> SolveOutcome:
@@ -101,7 +121,8 @@ class _Search:
     def _refute(self) -> SolveOutcome | None:
         """One shot at the smallest unrefuted horizon; an outcome if the run ends."""
         h = self.low
-        self.session.select(h)
+        if not self.session.extend_to(h, self.clock.deadline):
+            return timed_out(self.best, h, "O", self._proven(h))
         self.emit("horizon", h, None if self.best is None else self.best.cost)
         shot = self.session.solve(optimize=not self.uniform, bound=self._cap(),
                                   time_limit=self._time_limit(self.slice))
@@ -113,6 +134,9 @@ class _Search:
             if self._out_of_time():
                 return timed_out(self.best, h, "O", self._proven(h))
             self.interrupted = True
+            if not self.ordered:  # refuting is hard: break the ordering symmetry
+                self.ordered = True
+                self.session.set_external(Function("order_on"), True)
             return None
         # Horizon h is exhausted: no plan within h steps is cheaper than best.
         self.low = h + 1
@@ -141,10 +165,11 @@ class _Search:
         if top <= self.low:
             return None
         h = min(top, self.options.max_horizon)
-        self.session.select(h)
+        if not self.session.extend_to(h, self.clock.deadline):
+            return timed_out(self.best, self.low, "O", self._proven(self.low))
         self.emit("horizon", h, self.best.cost)
         shot = self.session.solve(optimize=True, bound=self._cap(),
-                                  time_limit=self._time_limit(self.slice))
+                                  time_limit=self._time_limit(self.slice / 2))
         if shot.model is not None:
             self._offer(shot.model, h)
         if shot.status is ShotStatus.INTERRUPTED:
@@ -171,7 +196,8 @@ class _Search:
             return None
         if self.zero is None:
             self.zero, _ = self.open_session("Z")
-        self.zero.extend_to(layers)
+        if not self.zero.extend_to(layers, self.clock.deadline):
+            return timed_out(self.best, self.low, "O", self._proven(self.low))
         self.emit("zero-relaxation", layers, cost)
         shot = self.zero.solve(optimize=False, bound=cost - 1,
                                time_limit=self._time_limit(self.slice))
@@ -248,7 +274,7 @@ class _Search:
             plan = polished(self.task, shot.model)
             self._offer(plan, self.low)
         if shot.status is not ShotStatus.INTERRUPTED:
-            self.side.extend_to(self.side.horizon + 1)
+            self.side.extend_to(self.side.horizon + 1, self.clock.deadline)
 
     # -- proofs ---------------------------------------------------------------------
 

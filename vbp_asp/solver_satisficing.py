@@ -4,15 +4,22 @@ The encoding is relaxed exists-step (``exists_step.lp``): the actions of a step
 run in a fixed order and may use each other's effects, so plans need few steps.
 The driver grows the horizon until the first one with a plan (without
 optimization); when refuting a horizon takes longer than a time slice, larger
-horizons are tried alongside (:func:`_first_plan`). It then shortens that plan by greedy action elimination
-(:mod:`vbp_asp.elimination`), then minimizes cost at that horizon under the
-bound ``cost < current``, then at the next horizons, for at most
-``improve_budget`` seconds (or until two horizons in a row bring nothing). Measured on the
-kitchen views and the IPC regression set, exists-step needs 2-4x fewer steps
-than forall-step (``parallel.lp``) and finds the first plan several times faster.
+horizons are tried alongside (:func:`_first_plan`). It then shortens that plan
+by greedy action elimination (:mod:`vbp_asp.elimination`) and minimizes cost
+at that horizon under the bound ``cost < current``, then at the next horizons,
+for at most ``improve_budget`` seconds, scaled down to twice the time the first
+plan took (at least 0.25 s), or until two horizons in a row bring nothing.
+
+Measured against a forall-step encoding (any order of a step's actions valid,
+interference forbidden per fluent): on the kitchen views exists-step needs 2-4x
+fewer steps (e.g. 2 instead of 6 for goal 2+5, view 2) and finds the first plan
+3-10x faster, on the IPC regression set it is as fast or faster; the
+forall-step encoding was therefore dropped.
 """
 
 from __future__ import annotations
+
+import time
 
 from vbp_asp.elimination import eliminate_actions
 from vbp_asp.result import SolveOutcome, Status
@@ -28,14 +35,22 @@ GAMMA = 0.6
 MAX_OPEN = 3
 #: Cost improvement stops after this many exhausted horizons without a cheaper plan.
 STALE_HORIZONS = 2
+#: Improvement time: IMPROVE_FACTOR x the time to the first plan, at least
+#: IMPROVE_MIN seconds, at most the caller's budget.
+IMPROVE_FACTOR = 2.0
+IMPROVE_MIN = 0.25
 
 
 def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_horizon: int,
                       improve_budget: float, emit: Emit) -> SolveOutcome:
     """Mode S on a session whose ``base`` is grounded (see the module docstring)."""
+    started = time.monotonic()
     first = _first_plan(session, clock, max_horizon, emit)
     if isinstance(first, SolveOutcome):
         return first
+    # Quick tasks get a quick improvement: the budget scales with the first plan's time.
+    improve_budget = min(improve_budget,
+                         max(IMPROVE_MIN, IMPROVE_FACTOR * (time.monotonic() - started)))
     h, model = first
     session.select(h)
     best = polished(task, model)
@@ -61,8 +76,10 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
         if better.status is ShotStatus.INTERRUPTED:
             break
         proof = f"first plan at horizon {first[0]}; no cheaper plan within {h} steps"
+        stop = min(d for d in (deadline.deadline, clock.deadline) if d is not None)
+        if not session.extend_to(h + 1, stop):
+            break
         h += 1
-        session.extend_to(h)
     return SolveOutcome(Status.SOLVED, best.plan, best.cost, optimal=False, proof=proof)
 
 
@@ -83,7 +100,8 @@ def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int,
         for i, h in enumerate(open_):
             if h <= refuted:
                 continue
-            session.select(h)
+            if not session.extend_to(h, clock.deadline):
+                return timed_out(None, h, "S")
             emit("horizon", h, None)
             shot = session.solve(optimize=False, time_limit=clock.limit(slice_ * GAMMA ** i))
             if shot.model is not None:

@@ -82,6 +82,10 @@ class HorizonSession:
             for symbol in facts:
                 backend.add_rule([backend.add_atom(symbol)])
 
+    def set_external(self, symbol: clingo.Symbol, value: bool) -> None:
+        """Assign an external atom of the encodings (e.g. ``order_on``)."""
+        self._ctl.assign_external(symbol, value)
+
     # -- grounding ----------------------------------------------------------------
 
     def ground_base(self) -> GroundTask:
@@ -113,13 +117,20 @@ class HorizonSession:
                 missing.append(literal)
         return missing
 
-    def extend_to(self, horizon: int) -> None:
-        """Ground the steps up to ``horizon`` and select it (see :meth:`select`)."""
+    def extend_to(self, horizon: int, deadline: float | None = None) -> bool:
+        """Ground the steps up to ``horizon`` and select it (see :meth:`select`).
+
+        With a ``deadline`` (``time.monotonic()`` value) grounding stops between
+        steps once it has passed; then nothing is selected and False is returned.
+        """
         while self.grounded < horizon:
+            if deadline is not None and time.monotonic() >= deadline:
+                return False
             t = self.grounded + 1
             self._ground([("step", [Number(t)]), ("check", [Number(t)])])
             self.grounded = t
         self.select(horizon)
+        return True
 
     def select(self, horizon: int) -> None:
         """Solve at ``horizon`` (<= grounded) from now on: only ``query(horizon)`` is
@@ -149,6 +160,8 @@ class HorizonSession:
         ``optimize``: minimize cost (else stop at the first model); ``bound``:
         only models of cost <= bound; ``time_limit``: seconds, None = no limit.
         """
+        if time_limit is not None and time_limit <= 0:
+            return ShotResult(ShotStatus.INTERRUPTED, None)
         config = self._ctl.configuration.solve
         if optimize:
             config.opt_mode = "opt" if bound is None else f"opt,{bound}"
