@@ -26,7 +26,7 @@ from collections.abc import Callable, Iterator
 
 #: The watchdog fires this fraction of the limit late (the solver's own checks
 #: come first when they can; the issue's bar is 10 %).
-GRACE = 0.05
+GRACE = 0.02
 
 
 class Deadline:
