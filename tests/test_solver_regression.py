@@ -31,7 +31,9 @@ ROWS = regression_rows()
 pytestmark = pytest.mark.skipif(not ROWS, reason="shared benchmarks absent")
 
 #: Known misses of mode O (Fast Downward's seq-opt-lmcut needs < 0.2 s for each):
-#: the sequential proof does not finish within the test's limit.
+#: logistics-4 does not refute horizons 25-26 within the limit; miconic-31 takes
+#: 3-18 s alone (the plan at the LM-cut horizon is hard to find), but once missed
+#: the limit on a loaded machine.
 O_TOO_SLOW = {"logistics/instance-4", "miconic/instance-31"}
 
 

@@ -63,8 +63,8 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
     session.add_facts(mutexes)
     emit = emitter(on_event, clock)
     if letter == "O":
-        def open_session(kind: str) -> tuple[HorizonSession, GroundTask]:
-            return _side_session(compiled, mutexes, kind, options, stats)
+        def open_session(kind: str, extra: tuple[str, ...] = ()) -> tuple[HorizonSession, GroundTask]:
+            return _side_session(compiled, mutexes, kind, options, stats, extra)
         outcome = solve_optimal(task, session, ground, clock, options, emit, open_session)
     else:
         outcome = solve_satisficing(task, session, clock, options.max_horizon,
@@ -74,11 +74,13 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
 
 
 def _side_session(compiled: CompiledTask, mutexes: list[Symbol], kind: str,
-                  options: SolverOptions, stats: SolveStats) -> tuple[HorizonSession, GroundTask]:
-    """Another Control on the same task (mode O's probe and zero-cost prover),
-    its base grounded; it counts into ``stats`` (time and shots)."""
-    session = HorizonSession(compiled, encoding_files(kind), _arguments(options), stats,
-                             size_stats=False)
+                  options: SolverOptions, stats: SolveStats,
+                  extra: tuple[str, ...] = ()) -> tuple[HorizonSession, GroundTask]:
+    """Another Control on the same task (mode O's probe, zero-cost prover and
+    second portfolio member), its base grounded; it counts into ``stats`` (time
+    and shots). ``extra`` clingo arguments come before the caller's own."""
+    session = HorizonSession(compiled, encoding_files(kind), [*extra, *_arguments(options)],
+                             stats, size_stats=False)
     ground = session.ground_base()
     session.add_facts(mutexes)
     return session, ground

@@ -19,7 +19,9 @@ nothing shows that no plan of at most h steps is cheaper than the incumbent U.
    *refutation* shot at ``low``, each within a time slice that doubles when
    both stay unfinished. The first time a refutation shot runs out of time,
    the ordering symmetry of independent neighbours is broken
-   (``sequential_order.lp``).
+   (``sequential_order.lp``); from then on (positive costs only) rounds
+   alternate between two Controls with different clasp configurations, a
+   portfolio in time (:meth:`_Search._take_turns`).
 4. U is proven optimal when
    - U <= L (the LM-cut bound), or
    - all actions cost the same c > 0 and a plan was found at horizon ``low``
@@ -55,13 +57,15 @@ from vbp_asp.task import Task
 
 #: Opens another Control on the same task with the encodings of a mode
 #: ("S": the probe, "Z": the zero-cost relaxation), base grounded.
-OpenSession = Callable[[str], "tuple[HorizonSession, GroundTask]"]
+OpenSession = Callable[..., "tuple[HorizonSession, GroundTask]"]
 
 #: Improvement budget of the mode-S probe that gives mode O its first plan.
 PROBE_IMPROVE_SECONDS = 0.5
 #: Up to this many candidate actions, sequential_order.lp uses one constraint per
 #: pair of actions (stronger propagation) instead of one sum per step.
 ORDER_PAIRS_MAX = 64
+#: The second member of mode O's portfolio in time (see _Search._take_turns).
+PORTFOLIO_ARGUMENTS = ("--configuration=frumpy",)
 
 
 def solve_optimal(task: Task, session: HorizonSession, ground: GroundTask, clock: Clock,
@@ -71,12 +75,25 @@ def solve_optimal(task: Task, session: HorizonSession, ground: GroundTask, clock
     if bound.value is None:
         return SolveOutcome(Status.UNSOLVABLE, reason="the goal is unreachable even when "
                                                      "deletes are ignored (delete relaxation)")
-    session.add_facts(landmark_facts(ground, bound.cuts))
+    _add_derived_facts(session, ground, bound.cuts)
+
+    def open_member() -> HorizonSession:
+        member, _ = open_session("O", PORTFOLIO_ARGUMENTS)
+        _add_derived_facts(member, ground, bound.cuts)
+        return member
+
+    search = _Search(task, session, ground, bound.value, clock, options, emit, open_session,
+                     open_member)
+    return search.run()
+
+
+def _add_derived_facts(session: HorizonSession, ground: GroundTask,
+                       cuts: list[tuple[int, ...]]) -> None:
+    """The facts a mode-O session needs once base is grounded: landmarks, and the
+    switch to pairwise ordering constraints for small tasks."""
+    session.add_facts(landmark_facts(ground, cuts))
     if len(ground.actions) <= ORDER_PAIRS_MAX:
         session.add_facts([Function("order_pairs")])
-
-    search = _Search(task, session, ground, bound.value, clock, options, emit, open_session)
-    return search.run()
 
 
 class _Search:
@@ -84,11 +101,14 @@ class _Search:
 
     def __init__(self, task: Task, session: HorizonSession, ground: GroundTask, lower: int,
                  clock: Clock, options: SolverOptions, emit: Emit,
-                 open_session: OpenSession) -> None:
+                 open_session: OpenSession,
+                 open_member: Callable[[], HorizonSession] | None = None) -> None:
         self.task, self.session, self.ground = task, session, ground
         self.costs, self.lower = ground.cost, lower
         self.clock, self.options, self.emit = clock, options, emit
         self.open_session = open_session
+        self.open_member = open_member
+        self.members = [session]  # the portfolio; self.session is the one on turn
         self.side: HorizonSession | None = None   # the mode-S probe, kept for improving
         self.zero: HorizonSession | None = None   # the zero-cost relaxation, when needed
         self.zero_tried: int | None = None        # incumbent cost it last failed to prove
@@ -117,6 +137,31 @@ class _Search:
                 return outcome
             if self.interrupted:
                 self.slice *= 2  # both ends were too hard for the slice: give more
+                self._take_turns()
+
+    def _take_turns(self) -> None:
+        """Hand the next round to the other member of a two-Control portfolio.
+
+        No clasp configuration is best at both halves of the search. Measured
+        with each alone: on IPC miconic-31 the default needs 13 s to find the
+        plan at the LM-cut horizon, ``frumpy`` 3 s; on IPC elevators-1
+        ``frumpy`` misses the optimum the default proves. So once a round has
+        run out of its slice, rounds alternate between the two Controls (the
+        second is created then, on the same ground task); each keeps what it
+        learned. Only with positive action costs: with zero-cost actions the
+        proof comes from the zero-cost relaxation's own Control, and on IPC
+        elevators a second member only took time from it. Not done when the
+        caller chose a configuration (``--clingo``).
+        """
+        if self.open_member is None or self.c_min <= 0 or any(
+                arg.startswith("--configuration") for arg in self.options.clingo_args):
+            return
+        if len(self.members) == 1:
+            member = self.open_member()
+            if self.ordered:
+                member.set_external(Function("order_on"), True)
+            self.members.append(member)
+        self.session = self.members[1] if self.session is self.members[0] else self.members[0]
 
     def _refute(self) -> SolveOutcome | None:
         """One shot at the smallest unrefuted horizon; an outcome if the run ends."""
@@ -136,7 +181,8 @@ class _Search:
             self.interrupted = True
             if not self.ordered:  # refuting is hard: break the ordering symmetry
                 self.ordered = True
-                self.session.set_external(Function("order_on"), True)
+                for member in self.members:
+                    member.set_external(Function("order_on"), True)
             return None
         # Horizon h is exhausted: no plan within h steps is cheaper than best.
         self.low = h + 1
