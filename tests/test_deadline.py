@@ -1,16 +1,18 @@
-"""``--timeout`` holds while clingo grounds: the watchdog of :mod:`vbp_asp.deadline`.
+"""``--timeout`` and signals hold while clingo grounds (:mod:`vbp_asp.deadline`).
 
 The task below has one schema with four parameters over 30 objects and static
 preconditions that hold everywhere: 810 000 reachable instances, whose
 planning takes far longer than the 2 s limit (26 s on a 2-core machine, almost
 all of it grounding, which cannot be interrupted). The real process must still end
 soon after the limit with exit code 20, one status line and a parseable JSON
-result, and no plan file.
+result, and no plan file; SIGTERM sent while it grounds must stop it within a
+few seconds, as it does while clingo solves (tests/test_interrupt.py).
 """
 
 from __future__ import annotations
 
 import json
+import signal
 import subprocess
 import sys
 import time
@@ -67,6 +69,29 @@ def test_timeout_holds_while_grounding(wide_task: tuple[Path, Path], tmp_path: P
     # Interpreter start-up and imports come on top of the limit; grounding alone
     # would take several times longer than this.
     assert wall < LIMIT * 1.1 + 3.0, f"took {wall:.1f}s"
+
+
+def test_sigterm_stops_a_run_that_is_grounding(wide_task: tuple[Path, Path],
+                                              tmp_path: Path) -> None:
+    domain, problem = wide_task
+    plan_file = tmp_path / "out.plan"
+    proc = subprocess.Popen([sys.executable, "-m", "vbp_asp.cli", "plan", str(domain), str(problem),
+                             "--timeout", "120", "--plan-file", str(plan_file)],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        time.sleep(2.0)  # imports and parsing are done, grounding has begun
+        assert proc.poll() is None
+        sent = time.monotonic()
+        proc.send_signal(signal.SIGTERM)
+        out, err = proc.communicate(timeout=60)
+        stopped_after = time.monotonic() - sent
+    finally:
+        proc.kill()
+        proc.wait()
+    assert proc.returncode == exitcodes.TIMEOUT, err
+    assert err.splitlines() == ["error: interrupted by SIGTERM"]
+    assert out == "" and not plan_file.exists()
+    assert stopped_after < 10, f"took {stopped_after:.1f}s to stop"
 
 
 def test_the_watchdog_does_nothing_when_the_run_finishes() -> None:

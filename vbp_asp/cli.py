@@ -21,6 +21,7 @@ from collections.abc import Iterator, Sequence
 from types import FrameType
 
 from vbp_asp import exitcodes
+from vbp_asp.deadline import signal_escalation
 from vbp_asp.errors import OptionError, UnsupportedFeatureError, VbpError
 
 log = logging.getLogger("vbp_asp")
@@ -205,7 +206,7 @@ def _main(argv: Sequence[str] | None) -> int:
     }
     try:
         args.clingo_args = _clingo_args(getattr(args, "clingo", ""))
-        with _sigterm_interrupts():
+        with _sigterm_interrupts(), signal_escalation(enabled=not args.in_process):
             return handlers[args.command](args)
     except UnsupportedFeatureError as exc:
         print(exc.render(), file=sys.stderr)

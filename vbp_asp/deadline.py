@@ -1,5 +1,5 @@
-"""A hard deadline for one command-line run: the answer comes on time even while
-clingo grounds.
+"""Hard stops for one command-line run: the answer comes on time, and a signal
+stops the run, even while clingo grounds.
 
 The solver keeps ``--timeout`` by interrupting clingo's asynchronous solve calls
 and by checking its clock between the grounding of two steps. One grounding
@@ -10,9 +10,15 @@ the GIL while it grounds, so a watchdog thread can still run: it wakes
 command print its timeout result and ends the process with
 :func:`os._exit` (the grounding thread cannot be stopped any other way).
 
+The same holds for SIGINT/SIGTERM: Python runs its signal handlers in the
+main thread only between bytecodes, so inside a grounding call the CLI's
+KeyboardInterrupt would wait for the call to return. :func:`signal_escalation`
+learns of the signal at once (``signal.set_wakeup_fd``) and, if the main thread
+has not ended the run ``SIGNAL_GRACE`` seconds later, ends it with the same
+message and exit code.
+
 Only for a real process (the console script): in process, e.g. under pytest,
-ending the process would kill the caller, so :func:`hard_deadline` is then a
-no-op. Output files are written atomically (:mod:`vbp_asp.atomic`), so an
+ending the process would kill the caller, so both are then no-ops. Output files are written atomically (:mod:`vbp_asp.atomic`), so an
 expiry leaves no half-written file.
 """
 
@@ -20,13 +26,18 @@ from __future__ import annotations
 
 import contextlib
 import os
+import signal
 import sys
 import threading
 from collections.abc import Callable, Iterator
 
+from vbp_asp import exitcodes
+
 #: The watchdog fires this fraction of the limit late (the solver's own checks
 #: come first when they can; the issue's bar is 10 %).
 GRACE = 0.02
+#: Seconds a signal waits for the main thread before the process ends anyway.
+SIGNAL_GRACE = 2.0
 
 
 class Deadline:
@@ -79,3 +90,50 @@ def hard_deadline(seconds: float | None, on_expire: Callable[[], int],
     finally:
         deadline.finish()
         stop.set()
+
+
+@contextlib.contextmanager
+def signal_escalation(enabled: bool = True) -> Iterator[Deadline]:
+    """While inside: a SIGINT or SIGTERM the main thread has not acted on within
+    ``SIGNAL_GRACE`` seconds ends the process with the CLI's interrupt message
+    (``error: interrupted by SIGTERM``) and exit code 20.
+
+    The caller's handlers stay in charge (they raise KeyboardInterrupt, which
+    stops clingo cleanly); leaving the block, normally or by that exception,
+    disarms the watcher. Needs the main thread; elsewhere it does nothing.
+    """
+    deadline = Deadline()
+    if not enabled or threading.current_thread() is not threading.main_thread():
+        yield deadline
+        return
+    read_end, write_end = os.pipe()
+    os.set_blocking(write_end, False)
+    previous = signal.set_wakeup_fd(write_end, warn_on_full_buffer=False)
+
+    def watch() -> None:
+        try:
+            data = os.read(read_end, 1)
+        finally:
+            os.close(read_end)
+        if not data or deadline._finished:
+            return
+        name = signal.Signals(data[0]).name
+
+        def report() -> int:
+            how = "" if name == "SIGINT" else f" by {name}"
+            print(f"error: interrupted{how}", file=sys.stderr)
+            return exitcodes.TIMEOUT
+
+        stop.wait(SIGNAL_GRACE)
+        deadline._expire(report)
+
+    stop = threading.Event()
+    thread = threading.Thread(target=watch, name="vbp-asp-signals", daemon=True)
+    thread.start()
+    try:
+        yield deadline
+    finally:
+        deadline.finish()
+        stop.set()
+        signal.set_wakeup_fd(previous)
+        os.close(write_end)  # wakes the watcher (end of file) if no signal came

@@ -8,7 +8,7 @@ horizons are tried alongside (:func:`_first_plan`). It then shortens that plan
 by greedy action elimination (:mod:`vbp_asp.elimination`) and minimizes cost
 at that horizon under the bound ``cost < current``, then at the next horizons,
 for at most ``improve_budget`` seconds, scaled down to twice the time the first
-plan took (at least 0.25 s), or until two horizons in a row bring nothing.
+plan took (at least 0.1 s), or until two horizons in a row bring nothing.
 
 Measured against a forall-step encoding (any order of a step's actions valid,
 interference forbidden per fluent): on the kitchen views exists-step needs 2-4x
@@ -36,9 +36,13 @@ MAX_OPEN = 3
 #: Cost improvement stops after this many exhausted horizons without a cheaper plan.
 STALE_HORIZONS = 2
 #: Improvement time: IMPROVE_FACTOR x the time to the first plan, at least
-#: IMPROVE_MIN seconds, at most the caller's budget.
+#: IMPROVE_MIN seconds, at most the caller's budget. Measured on the kitchen
+#: catalog (SSS): a floor of 0.1 s instead of 0.25 s gives the same 15 costs at a
+#: median of 0.54 s instead of 0.83 s in-process; on the 34 IPC regression
+#: instances (mode S) two plans get slightly dearer (elevators-1 56 vs 52,
+#: visitall-7 27 vs 26).
 IMPROVE_FACTOR = 2.0
-IMPROVE_MIN = 0.25
+IMPROVE_MIN = 0.1
 
 
 def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_horizon: int,
