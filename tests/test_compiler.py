@@ -11,12 +11,11 @@ import re
 import subprocess
 import sys
 
-import clingo
 import pytest
 from clingo import Function, Number, String
 
 from vbp_asp.compiler import (compile_program_text, compile_task, derived_facts,
-                              encoding_files, fluent_symbol)
+                              encoding_files, fluent_symbol, ground_base)
 from vbp_asp.loader import parse_task
 from vbp_asp.solver import SolverOptions, solve
 from vbp_asp.task import Atom
@@ -42,15 +41,7 @@ BLOCKS_PROBLEM = """
 
 def ground(text_task, pins=None, mode: str = "O") -> set[str]:
     """The atoms of the grounded base program (as text)."""
-    compiled = compile_task(text_task, pins)
-    ctl = clingo.Control(["--warn=none"])
-    for path in encoding_files(mode):
-        ctl.load(str(path))
-    with ctl.backend() as backend:
-        for symbol in compiled.facts:
-            backend.add_rule([backend.add_atom(symbol)])
-    ctl.add("base", [], compiled.rules)
-    ctl.ground([("base", [])])
+    ctl = ground_base(compile_task(text_task, pins), mode)
     return {str(sa.symbol) for sa in ctl.symbolic_atoms}
 
 

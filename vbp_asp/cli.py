@@ -21,7 +21,7 @@ from collections.abc import Iterator, Sequence
 from types import FrameType
 
 from vbp_asp import exitcodes
-from vbp_asp.deadline import signal_escalation
+from vbp_asp.deadline import interrupted_message, signal_escalation
 from vbp_asp.errors import OptionError, UnsupportedFeatureError, VbpError
 
 log = logging.getLogger("vbp_asp")
@@ -215,8 +215,7 @@ def _main(argv: Sequence[str] | None) -> int:
         print(exc.render(), file=sys.stderr)
         return exitcodes.INPUT_ERROR
     except KeyboardInterrupt as exc:
-        how = f" by {exc.args[0]}" if exc.args else ""
-        print(f"error: interrupted{how}", file=sys.stderr)
+        print(interrupted_message(exc.args[0] if exc.args else None), file=sys.stderr)
         return _INTERRUPTED
     except ValueError as exc:
         if args.command != "bench":  # bench reports its bad settings as ValueError

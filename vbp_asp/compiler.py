@@ -158,14 +158,10 @@ def compile_program_text(task: Task, pins: Pins | None = None, mode: str = "O",
     return "\n".join(lines) + "\n"
 
 
-def derived_facts(task: Task, compiled: CompiledTask, mode: str) -> list[Symbol]:
-    """The facts the solver driver adds after grounding ``base``: the action order
-    (``aid/2``, ``first/2``, ``next/3``, ``last/2``, ``chained/1``; needed by mode S's
-    exists-step encoding), the ground mutex groups (``mutex/2``, ``mutex_exact/1``;
-    redundant) and, in mode ``O``, the LM-cut landmarks (``lmcut/1``, ``lm/2``,
-    ``lm_disjoint``; redundant). ``compiled`` is ``compile_task(task, pins)``.
-    A self-contained program must hold them."""
-    mode = mode.strip().upper()
+def ground_base(compiled: CompiledTask, mode: str) -> clingo.Control:
+    """A fresh Control with the encodings of ``mode``, the compiled facts and rules,
+    and ``base`` grounded (for reading the ground task; the solver keeps its own
+    multi-shot Control, :class:`vbp_asp.solver_session.HorizonSession`)."""
     ctl = clingo.Control(["--warn=none"])
     for path in encoding_files(mode):
         ctl.load(str(path))
@@ -174,6 +170,18 @@ def derived_facts(task: Task, compiled: CompiledTask, mode: str) -> list[Symbol]
             backend.add_rule([backend.add_atom(symbol)])
     ctl.add("base", [], compiled.rules)
     ctl.ground([("base", [])])
+    return ctl
+
+
+def derived_facts(task: Task, compiled: CompiledTask, mode: str) -> list[Symbol]:
+    """The facts the solver driver adds after grounding ``base``: the action order
+    (``aid/2``, ``first/2``, ``next/3``, ``last/2``, ``chained/1``; needed by mode S's
+    exists-step encoding), the ground mutex groups (``mutex/2``, ``mutex_exact/1``;
+    redundant) and, in mode ``O``, the LM-cut landmarks (``lmcut/1``, ``lm/2``,
+    ``lm_disjoint``; redundant). ``compiled`` is ``compile_task(task, pins)``.
+    A self-contained program must hold them."""
+    mode = mode.strip().upper()
+    ctl = ground_base(compiled, mode)  # keep it alive while its atoms are read
     ground = read_ground_task(ctl.symbolic_atoms)
     facts = order_facts(ground) + mutex_facts(task, ground)
     if mode == "O":

@@ -65,6 +65,27 @@ class Deadline:
             os._exit(code)
 
 
+def interrupted_message(signal_name: str | None) -> str:
+    """The CLI's one line for a run stopped by a signal (None or SIGINT: Ctrl-C)."""
+    how = "" if signal_name in (None, "SIGINT") else f" by {signal_name}"
+    return f"error: interrupted{how}"
+
+
+@contextlib.contextmanager
+def _watched(watch: Callable[[Deadline, threading.Event], None], name: str) -> Iterator[Deadline]:
+    """Run ``watch(deadline, stop)`` in a daemon thread while inside; leaving the
+    block finishes ``deadline`` (the watcher may no longer end the process) and
+    sets ``stop``."""
+    deadline = Deadline()
+    stop = threading.Event()
+    threading.Thread(target=watch, args=(deadline, stop), name=name, daemon=True).start()
+    try:
+        yield deadline
+    finally:
+        deadline.finish()
+        stop.set()
+
+
 @contextlib.contextmanager
 def hard_deadline(seconds: float | None, on_expire: Callable[[], int],
                   enabled: bool = True) -> Iterator[Deadline]:
@@ -73,67 +94,54 @@ def hard_deadline(seconds: float | None, on_expire: Callable[[], int],
 
     ``enabled`` False (in-process callers) or ``seconds`` None: nothing is watched.
     """
-    deadline = Deadline()
     if seconds is None or not enabled:
-        yield deadline
+        yield Deadline()
         return
-    stop = threading.Event()
 
-    def watch() -> None:
+    def watch(deadline: Deadline, stop: threading.Event) -> None:
         if not stop.wait(seconds * (1 + GRACE)):
             deadline._expire(on_expire)
 
-    thread = threading.Thread(target=watch, name="vbp-asp-deadline", daemon=True)
-    thread.start()
-    try:
+    with _watched(watch, "vbp-asp-deadline") as deadline:
         yield deadline
-    finally:
-        deadline.finish()
-        stop.set()
 
 
 @contextlib.contextmanager
 def signal_escalation(enabled: bool = True) -> Iterator[Deadline]:
     """While inside: a SIGINT or SIGTERM the main thread has not acted on within
     ``SIGNAL_GRACE`` seconds ends the process with the CLI's interrupt message
-    (``error: interrupted by SIGTERM``) and exit code 20.
+    (:func:`interrupted_message`) and exit code 20.
 
     The caller's handlers stay in charge (they raise KeyboardInterrupt, which
     stops clingo cleanly); leaving the block, normally or by that exception,
     disarms the watcher. Needs the main thread; elsewhere it does nothing.
     """
-    deadline = Deadline()
     if not enabled or threading.current_thread() is not threading.main_thread():
-        yield deadline
+        yield Deadline()
         return
     read_end, write_end = os.pipe()
     os.set_blocking(write_end, False)
     previous = signal.set_wakeup_fd(write_end, warn_on_full_buffer=False)
 
-    def watch() -> None:
+    def watch(deadline: Deadline, stop: threading.Event) -> None:
         try:
             data = os.read(read_end, 1)
         finally:
             os.close(read_end)
-        if not data or deadline._finished:
+        if not data:
             return
         name = signal.Signals(data[0]).name
 
         def report() -> int:
-            how = "" if name == "SIGINT" else f" by {name}"
-            print(f"error: interrupted{how}", file=sys.stderr)
+            print(interrupted_message(name), file=sys.stderr)
             return exitcodes.TIMEOUT
 
         stop.wait(SIGNAL_GRACE)
         deadline._expire(report)
 
-    stop = threading.Event()
-    thread = threading.Thread(target=watch, name="vbp-asp-signals", daemon=True)
-    thread.start()
     try:
-        yield deadline
+        with _watched(watch, "vbp-asp-signals") as deadline:
+            yield deadline
     finally:
-        deadline.finish()
-        stop.set()
         signal.set_wakeup_fd(previous)
         os.close(write_end)  # wakes the watcher (end of file) if no signal came

@@ -56,7 +56,8 @@ from vbp_asp.solver_session import HorizonSession, Model, ShotStatus
 from vbp_asp.task import Task
 
 #: Opens another Control on the same task with the encodings of a mode
-#: ("S": the probe, "Z": the zero-cost relaxation), base grounded.
+#: ("S": the probe, "Z": the zero-cost relaxation), base grounded; optional
+#: extra clingo arguments.
 OpenSession = Callable[..., "tuple[HorizonSession, GroundTask]"]
 
 #: Improvement budget of the mode-S probe that gives mode O its first plan.
@@ -101,8 +102,7 @@ class _Search:
 
     def __init__(self, task: Task, session: HorizonSession, ground: GroundTask, lower: int,
                  clock: Clock, options: SolverOptions, emit: Emit,
-                 open_session: OpenSession,
-                 open_member: Callable[[], HorizonSession] | None = None) -> None:
+                 open_session: OpenSession, open_member: Callable[[], HorizonSession]) -> None:
         self.task, self.session, self.ground = task, session, ground
         self.costs, self.lower = ground.cost, lower
         self.clock, self.options, self.emit = clock, options, emit
@@ -115,6 +115,9 @@ class _Search:
         self.c_min = min(self.costs, default=1)
         self.c_max = max(self.costs, default=1)
         self.uniform = self.c_min > 0 and self.c_min == self.c_max
+        # The portfolio of _take_turns: positive costs, no configuration chosen by the caller.
+        self.portfolio = self.c_min > 0 and not any(
+            arg.startswith("--configuration") for arg in options.clingo_args)
         self.best: Model | None = None
         self.improved_at = 0
         self.probed = False
@@ -153,8 +156,7 @@ class _Search:
         elevators a second member only took time from it. Not done when the
         caller chose a configuration (``--clingo``).
         """
-        if self.open_member is None or self.c_min <= 0 or any(
-                arg.startswith("--configuration") for arg in self.options.clingo_args):
+        if not self.portfolio:
             return
         if len(self.members) == 1:
             member = self.open_member()
@@ -167,7 +169,7 @@ class _Search:
         """One shot at the smallest unrefuted horizon; an outcome if the run ends."""
         h = self.low
         if not self.session.extend_to(h, self.clock.deadline):
-            return timed_out(self.best, h, "O", self._proven(h))
+            return self._timed_out()
         self.emit("horizon", h, None if self.best is None else self.best.cost)
         shot = self.session.solve(optimize=not self.uniform, bound=self._cap(),
                                   time_limit=self._time_limit(self.slice))
@@ -177,7 +179,7 @@ class _Search:
                 self._run_probe(h)
                 return None
             if self._out_of_time():
-                return timed_out(self.best, h, "O", self._proven(h))
+                return self._timed_out()
             self.interrupted = True
             if not self.ordered:  # refuting is hard: break the ordering symmetry
                 self.ordered = True
@@ -195,7 +197,7 @@ class _Search:
                 return SolveOutcome(Status.TIMEOUT, reason=f"no plan up to horizon {h}")
             return self._bounded(h, f"stopped at max_horizon {h}")
         if self._out_of_time():
-            return timed_out(self.best, self.low, "O", self._proven(self.low))
+            return self._timed_out()
         return None
 
     def _improve(self) -> SolveOutcome | None:
@@ -212,7 +214,7 @@ class _Search:
             return None
         h = min(top, self.options.max_horizon)
         if not self.session.extend_to(h, self.clock.deadline):
-            return timed_out(self.best, self.low, "O", self._proven(self.low))
+            return self._timed_out()
         self.emit("horizon", h, self.best.cost)
         shot = self.session.solve(optimize=True, bound=self._cap(),
                                   time_limit=self._time_limit(self.slice / 2))
@@ -220,7 +222,7 @@ class _Search:
             self._offer(shot.model, h)
         if shot.status is ShotStatus.INTERRUPTED:
             if self._out_of_time():
-                return timed_out(self.best, self.low, "O", self._proven(self.low))
+                return self._timed_out()
             return None
         if h < top:
             return self._bounded(h, f"stopped at max_horizon {h}")
@@ -243,13 +245,12 @@ class _Search:
         if self.zero is None:
             self.zero, _ = self.open_session("Z")
         if not self.zero.extend_to(layers, self.clock.deadline):
-            return timed_out(self.best, self.low, "O", self._proven(self.low))
+            return self._timed_out()
         self.emit("zero-relaxation", layers, cost)
         shot = self.zero.solve(optimize=False, bound=cost - 1,
                                time_limit=self._time_limit(self.slice))
         if shot.status is ShotStatus.INTERRUPTED:
-            return timed_out(self.best, self.low, "O", self._proven(self.low)) \
-                if self._out_of_time() else None
+            return self._timed_out() if self._out_of_time() else None
         if shot.status is not ShotStatus.UNSAT:
             self.zero_tried = cost  # the relaxation has a cheaper model: no proof for U
             return None
@@ -259,6 +260,11 @@ class _Search:
                   f"actions is relaxed (deletes and negative preconditions ignored within "
                   f"it) and at most {layers} positive-cost actions are allowed "
                   f"(cheapest positive cost {c_pos})")
+
+    def _timed_out(self) -> SolveOutcome:
+        """Time is up: the incumbent (if any) with the bound proven so far (every
+        horizon below ``low`` is refuted)."""
+        return timed_out(self.best, self.low, "O", self._proven(self.low))
 
     def _out_of_time(self) -> bool:
         return self.clock.expired() or self._proof_time_over()

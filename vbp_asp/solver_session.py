@@ -5,9 +5,9 @@ facts through the backend and the schema rules as the ``base`` part, grounds
 ``base`` once (reading the ground task back, :mod:`vbp_asp.ground_task`), and
 then extends the horizon shot by shot (``step(t)`` and ``check(t)``). Only
 ``query(h)`` of the horizon being solved is true and the steps after it are
-switched off, so any grounded horizon can be solved (again) at any time. Each :meth:`HorizonSession.solve` runs clingo
-asynchronously so that a time limit can interrupt it; the best model seen so
-far survives an interruption.
+switched off, so any grounded horizon can be solved (again) at any time. Each
+:meth:`HorizonSession.solve` runs clingo asynchronously so that a time limit
+can interrupt it; the best model seen so far survives an interruption.
 """
 
 from __future__ import annotations
