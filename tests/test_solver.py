@@ -147,10 +147,25 @@ def test_no_plan_up_to_the_horizon_is_a_timeout_not_unsolvable() -> None:
       (:action r :parameters () :precondition () :effect (and (right) (not (left)))))"""
     problem = "(define (problem p) (:domain seesaw) (:init) (:goal (and (left) (right))))"
     task = parse_task(domain, problem)
-    for mode in "OS":
-        outcome = solve(task, mode, options=SolverOptions(max_horizon=5))
+    for mode, options in (("S", SolverOptions(max_horizon=5)),
+                          ("O", SolverOptions(max_horizon=5, o_state_limit=0))):
+        outcome = solve(task, mode, options=options)
         assert outcome.status is Status.TIMEOUT
         assert outcome.reason == "no plan up to horizon 5"
+
+
+def test_an_exhausted_state_space_proves_unsolvable() -> None:
+    # The seesaw again: mode O's state-space search visits all 3 reachable states.
+    domain = """
+    (define (domain seesaw) (:requirements :strips)
+      (:predicates (left) (right))
+      (:action l :parameters () :precondition () :effect (and (left) (not (right))))
+      (:action r :parameters () :precondition () :effect (and (right) (not (left)))))"""
+    problem = "(define (problem p) (:domain seesaw) (:init) (:goal (and (left) (right))))"
+    outcome = solve(parse_task(domain, problem), "O", options=SolverOptions(max_horizon=5))
+    assert outcome.status is Status.UNSOLVABLE
+    assert outcome.reason == ("no reachable state satisfies the goal (exhaustive search of all "
+                              "3 states of the ground task)")
 
 
 def test_the_goal_true_initially_needs_no_step() -> None:
@@ -180,11 +195,23 @@ ZERO_PROBLEM = """
 
 def test_zero_cost_actions_get_a_global_proof_from_the_relaxation() -> None:
     task = parse_task(ZERO, ZERO_PROBLEM)
-    outcome = solve(task, "O", options=SolverOptions(timeout=60))
+    # Without the state-space search (which settles this task first, see below).
+    outcome = solve(task, "O", options=SolverOptions(timeout=60, o_state_limit=0))
     # sail, (back), sail again: two cars, one place on the ferry: 3 sails = 12.
     assert outcome.cost == replay(task, outcome.plan) == 12
     assert outcome.status is Status.SOLVED_OPTIMALLY, outcome.proof
     assert "zero-cost" in outcome.proof
+
+
+def test_the_state_space_search_proves_zero_cost_tasks_too() -> None:
+    task = parse_task(ZERO, ZERO_PROBLEM)
+    outcome = solve(task, "O", options=SolverOptions(timeout=60))
+    assert outcome.cost == replay(task, outcome.plan) == 12
+    assert outcome.status is Status.SOLVED_OPTIMALLY
+    assert outcome.proof == ("optimal: cost 12 is the minimum found by an exhaustive A* search "
+                             "of the ground task's state space (15 states, consistent "
+                             "goal-count bound)")
+    assert outcome.stats.searched_states == 15
 
 
 def test_pins_restrict_the_plan() -> None:
@@ -237,7 +264,7 @@ def test_the_timeout_is_honoured() -> None:
                                                        marks=pytest.mark.slow)])
 def test_zero_cost_elevators_reach_the_reference_optimum(name: str, optimum: int) -> None:
     task = bench_task(name)
-    # instance-1 needs 25-110 s on a loaded 2-core machine (finding cost 42 is the slow part).
+    # instance-1: 84 000 states for the state-space search; clingo alone needed 25-110 s.
     outcome = solve(task, "O", options=SolverOptions(timeout=300))
     assert outcome.cost == replay(task, outcome.plan) == optimum
     assert outcome.status is Status.SOLVED_OPTIMALLY, outcome.proof

@@ -30,20 +30,7 @@ def regression_rows() -> list[dict[str, str]]:
 ROWS = regression_rows()
 pytestmark = pytest.mark.skipif(not ROWS, reason="shared benchmarks absent")
 
-#: Known misses of mode O (Fast Downward's seq-opt-lmcut needs < 0.2 s for each):
-#: logistics-4 does not refute horizons 25-26 within the limit; miconic-31 takes
-#: 3-18 s alone (the plan at the LM-cut horizon is hard to find), but once missed
-#: the limit on a loaded machine.
-O_TOO_SLOW = {"logistics/instance-4", "miconic/instance-31"}
-
-
-def o_cases() -> list[object]:
-    return [pytest.param(r, id=r["key"], marks=pytest.mark.xfail(
-                reason="mode O proof exceeds the limit (known miss)", strict=False))
-            if r["key"] in O_TOO_SLOW else pytest.param(r, id=r["key"]) for r in ROWS]
-
-
-@pytest.mark.parametrize("row", o_cases())
+@pytest.mark.parametrize("row", ROWS, ids=[r["key"] for r in ROWS])
 def test_mode_o_matches_the_reference_optimum(row: dict[str, str]) -> None:
     task = load_task(BENCH / row["domain"], BENCH / row["problem"])
     outcome = solve(task, "O", options=SolverOptions(timeout=120))
@@ -51,8 +38,7 @@ def test_mode_o_matches_the_reference_optimum(row: dict[str, str]) -> None:
     report = validate_plan(task, outcome.plan)
     assert report.valid, report.message
     assert outcome.cost == report.cost == int(row["opt_cost"])
-    if task.unit_cost:
-        assert outcome.optimal and outcome.status is Status.SOLVED_OPTIMALLY, outcome.proof
+    assert outcome.optimal and outcome.status is Status.SOLVED_OPTIMALLY, outcome.proof
 
 
 @pytest.mark.parametrize("row", ROWS, ids=[r["key"] for r in ROWS])

@@ -43,6 +43,7 @@ class GroundTask:
     init: tuple[int, ...]
     goal: tuple[int, ...]
     reachable: int  # relaxed-reachable action instances (before relevance)
+    ngoal: tuple[int, ...] = ()  # fluents the goal requires to be false
 
     def relaxed(self) -> list[RelaxedAction]:
         """The delete relaxation of the candidate actions."""
@@ -58,6 +59,7 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> GroundTask:
 
     init = [fid(sa.symbol.arguments[0]) for sa in atoms.by_signature("init", 1)]
     goal = [fid(sa.symbol.arguments[0]) for sa in atoms.by_signature("goal", 1)]
+    ngoal = [fid(sa.symbol.arguments[0]) for sa in atoms.by_signature("ngoal", 1)]
     candidates = sorted(sa.symbol.arguments[0] for sa in atoms.by_signature("candidate", 1))
     index = {act: i for i, act in enumerate(candidates)}
     tables: dict[str, list[list[int]]] = {}
@@ -87,7 +89,7 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> GroundTask:
         actions=tuple(candidates[i] for i in order), pre=pick(tables["pre"]),
         npre=pick(tables["npre"]), add=pick(tables["add"]), delete=pick(tables["del"]),
         cost=tuple(cost[i] for i in order), init=tuple(init), goal=tuple(goal),
-        reachable=reachable)
+        reachable=reachable, ngoal=tuple(ngoal))
 
 
 def order_facts(task: GroundTask) -> list[Symbol]:

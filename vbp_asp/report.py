@@ -44,6 +44,7 @@ def view_json(record: ViewResult) -> dict[str, Any]:
         "reason": out.reason,
         "ground_seconds": round(out.stats.ground_seconds, 4),
         "solve_seconds": round(out.stats.solve_seconds, 4),
+        "searched_states": out.stats.searched_states,
         "seconds": round(record.seconds, 4),
     }
 

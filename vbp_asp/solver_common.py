@@ -33,6 +33,9 @@ class SolverOptions:
     - ``o_proof_budget``: seconds mode O may spend after it has a plan to prove
       that plan optimal (None: until ``timeout``); when it runs out the best
       plan is returned as ``solved`` with the bound actually proven.
+    - ``o_state_limit``: most states mode O's exhaustive state-space search
+      (:mod:`vbp_asp.state_search`) may generate, about 300 bytes each, in a
+      child process (0: no such search).
     - ``zero_cost_slack``: with zero-cost actions (no step bound follows from the
       costs) mode O stops after this many consecutive horizons without a
       cheaper plan, unless the LM-cut bound proves the plan optimal first.
@@ -47,13 +50,16 @@ class SolverOptions:
     o_incumbent_after: float = 0.25
     o_proof_budget: float | None = None
     zero_cost_slack: int = 10
+    o_state_limit: int = 1_500_000
 
 
 @dataclass(frozen=True)
 class SolverEvent:
     """Progress: ``kind`` is "horizon" (about to solve it), "plan" (a better plan),
-    "probe" (mode O asks mode S for a first plan) or "zero-relaxation" (mode O's
-    proof attempt with zero-cost actions, ``horizon`` = positive-cost steps);
+    "probe" (mode O asks mode S for a first plan), "state-search" (mode O's
+    state-space search found the minimal cost, ``horizon`` = the steps of a plan
+    of that cost) or "zero-relaxation" (mode O's proof attempt with zero-cost
+    actions, ``horizon`` = positive-cost steps);
     ``seconds`` since the call."""
 
     kind: str

@@ -36,6 +36,17 @@ nothing shows that no plan of at most h steps is cheaper than the incumbent U.
    goes on until ``zero_cost_slack`` horizons brought nothing cheaper and the
    result says "minimal cost among plans of at most H steps".
 
+6. Next to all this, an exhaustive A* search of the ground task's state space
+   (:mod:`vbp_asp.state_search`; first in process up to ``SYNC_STATES``
+   states, then in a child process up to ``o_state_limit``) computes the
+   minimal cost C* and the length L* of a plan of that cost. When it finishes
+   first, the running shot is interrupted; an incumbent of cost C* is proven
+   optimal, otherwise clingo is asked for a model of cost <= C* at horizon L*,
+   which exists. An exhausted state space without a goal state proves the task
+   unsolvable. This settles the small, long-plan tasks (pinned last views)
+   whose refutation takes clingo minutes; on large ones the search runs out of
+   states and clingo's proof is the only one.
+
 When time (or ``o_proof_budget``) runs out the best plan is returned as
 ``solved`` together with the lower bound that was proven.
 """
@@ -45,7 +56,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from clingo import Function
+from clingo import Function, Number
 
 from vbp_asp.ground_task import GroundTask, landmark_facts
 from vbp_asp.lmcut import lmcut
@@ -53,6 +64,7 @@ from vbp_asp.result import SolveOutcome, Status
 from vbp_asp.solver_common import Clock, Emit, SolverOptions, timed_out
 from vbp_asp.solver_satisficing import polished, solve_satisficing
 from vbp_asp.solver_session import HorizonSession, Model, ShotStatus
+from vbp_asp.state_search import SearchResult, SearchStatus, StateSpaceProver
 from vbp_asp.task import Task
 
 #: Opens another Control on the same task with the encodings of a mode
@@ -83,9 +95,14 @@ def solve_optimal(task: Task, session: HorizonSession, ground: GroundTask, clock
         _add_derived_facts(member, ground, bound.cuts)
         return member
 
+    prover = StateSpaceProver(ground, options.o_state_limit, clock.deadline)
     search = _Search(task, session, ground, bound.value, clock, options, emit, open_session,
-                     open_member)
-    return search.run()
+                     open_member, prover)
+    try:
+        return search.run()
+    finally:
+        prover.stop()
+        session.stop_when = None
 
 
 def _add_derived_facts(session: HorizonSession, ground: GroundTask,
@@ -102,8 +119,12 @@ class _Search:
 
     def __init__(self, task: Task, session: HorizonSession, ground: GroundTask, lower: int,
                  clock: Clock, options: SolverOptions, emit: Emit,
-                 open_session: OpenSession, open_member: Callable[[], HorizonSession]) -> None:
+                 open_session: OpenSession, open_member: Callable[[], HorizonSession],
+                 prover: StateSpaceProver) -> None:
         self.task, self.session, self.ground = task, session, ground
+        self.prover = prover
+        self.space_taken = False  # the prover's result has been acted on
+        session.stop_when = self._space_news
         self.costs, self.lower = ground.cost, lower
         self.clock, self.options, self.emit = clock, options, emit
         self.open_session = open_session
@@ -130,6 +151,9 @@ class _Search:
         self.low = min(first, self.options.max_horizon)  # smallest horizon not refuted
         self.slice = self.options.o_incumbent_after
         while True:
+            outcome = self._space_outcome()
+            if outcome is not None:
+                return outcome
             if self.best is not None:
                 outcome = self._improve()
                 if outcome is not None:
@@ -160,6 +184,7 @@ class _Search:
             return
         if len(self.members) == 1:
             member = self.open_member()
+            member.stop_when = self._space_news
             if self.ordered:
                 member.set_external(Function("order_on"), True)
             self.members.append(member)
@@ -175,6 +200,8 @@ class _Search:
                                   time_limit=self._time_limit(self.slice))
         found_here = shot.model is not None and self._offer(shot.model, h)
         if shot.status is ShotStatus.INTERRUPTED:
+            if self._space_news():
+                return None  # the state-space search has the answer
             if self._may_probe():
                 self._run_probe(h)
                 return None
@@ -244,6 +271,7 @@ class _Search:
             return None
         if self.zero is None:
             self.zero, _ = self.open_session("Z")
+            self.zero.stop_when = self._space_news
         if not self.zero.extend_to(layers, self.clock.deadline):
             return self._timed_out()
         self.emit("zero-relaxation", layers, cost)
@@ -260,6 +288,75 @@ class _Search:
                   f"actions is relaxed (deletes and negative preconditions ignored within "
                   f"it) and at most {layers} positive-cost actions are allowed "
                   f"(cheapest positive cost {c_pos})")
+
+    def _space_news(self) -> bool:
+        """True once the state-space search has a result not yet acted on
+        (the sessions' ``stop_when``: it interrupts the running shot)."""
+        return not self.space_taken and self.prover.poll() is not None
+
+    def _space_outcome(self) -> SolveOutcome | None:
+        """Act on the state-space search's result once it is there."""
+        if not self._space_news():
+            return None
+        self.space_taken = True
+        result = self.prover.poll()
+        assert result is not None
+        self.session.stats.searched_states = result.states
+        if result.status is SearchStatus.UNSOLVABLE:
+            return SolveOutcome(Status.UNSOLVABLE,
+                                reason=f"no reachable state satisfies the goal (exhaustive "
+                                       f"search of all {result.states} states of the ground "
+                                       f"task)")
+        assert result.cost is not None
+        self.emit("state-search", len(result.plan), result.cost)
+        self.lower = max(self.lower, result.cost)
+        if self.best is None or self.best.cost > result.cost:
+            outcome = self._exact_shot(result)
+            if outcome is not None:
+                return outcome
+        assert self.best is not None
+        return SolveOutcome(Status.SOLVED_OPTIMALLY, self.best.plan, self.best.cost,
+                            optimal=True, proof=_space_proof(result))
+
+    def _exact_shot(self, result: SearchResult) -> SolveOutcome | None:
+        """clingo's model for the search's plan of cost C* (no cheaper incumbent).
+
+        Finding a plan at exactly the optimal horizon is what clingo is slowest
+        at (every step must be filled, under the bound), so the search's plan
+        goes in as assumptions (``occurs(A,t)`` for its steps); clingo then
+        confirms it on the encoding, cost included. None when the model is in
+        hand (the caller proves it), an outcome otherwise.
+        """
+        assert result.cost is not None
+        h = len(result.plan)
+        if h > self.options.max_horizon:
+            return self._bounded_by_space(result)
+        if not self.session.extend_to(h, self.clock.deadline):
+            return self._timed_out()
+        if self.ordered:  # the search's order need not be the canonical one
+            self.session.set_external(Function("order_on"), False)
+        assumptions = [(Function("occurs", [self.ground.actions[action], Number(t)]), True)
+                       for t, action in enumerate(result.plan, start=1)]
+        self.emit("horizon", h, result.cost)
+        shot = self.session.solve(optimize=False, bound=result.cost,
+                                  time_limit=self.clock.remaining(), assumptions=assumptions)
+        if shot.model is not None:
+            self._offer(shot.model, h)
+            return None
+        if shot.status is ShotStatus.INTERRUPTED:
+            return self._timed_out()
+        return SolveOutcome(Status.ERROR, reason=(
+            f"internal error: the state-space search found a plan of cost {result.cost} "
+            f"with {h} steps that the encoding rejects at horizon {h}"))
+
+    def _bounded_by_space(self, result: SearchResult) -> SolveOutcome:
+        """The optimum needs more steps than max_horizon allows."""
+        if self.best is None:
+            return SolveOutcome(Status.TIMEOUT, reason=(
+                f"no plan up to horizon {self.options.max_horizon}; the cheapest plan has "
+                f"{len(result.plan)} steps (state-space search)"))
+        return self._bounded(self.options.max_horizon, f"the cheapest plan, of cost "
+                                                       f"{result.cost}, has {len(result.plan)} steps")
 
     def _timed_out(self) -> SolveOutcome:
         """Time is up: the incumbent (if any) with the bound proven so far (every
@@ -310,6 +407,8 @@ class _Search:
                                     self.options.max_horizon,
                                     min(PROBE_IMPROVE_SECONDS, self.options.s_improve_budget),
                                     lambda kind, h, cost: None)
+        # Only now: an interrupted shot would send mode S's loop to the next horizon.
+        self.side.stop_when = self._space_news
         if outcome.status.has_plan and outcome.cost is not None:
             self._offer(Model(outcome.plan, (), outcome.cost), horizon)
 
@@ -380,3 +479,9 @@ class _Search:
         return SolveOutcome(Status.SOLVED, self.best.plan, self.best.cost, optimal=False,
                             proof=f"minimal cost among plans of at most {horizon} steps "
                                   f"({why}); LM-cut lower bound {self.lower}")
+
+
+def _space_proof(result: SearchResult) -> str:
+    return (f"optimal: cost {result.cost} is the minimum found by an exhaustive A* search of "
+            f"the ground task's state space ({result.states} states, consistent goal-count "
+            f"bound)")

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import logging
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
@@ -71,10 +71,17 @@ class HorizonSession:
         self.grounded = -1  # the largest grounded horizon
         self._costs: dict[clingo.Symbol, int] = {}
         self._aid: dict[clingo.Symbol, int] = {}
+        #: Asked while a shot runs; True interrupts it (mode O: another prover finished).
+        self.stop_when: Callable[[], bool] | None = None
         for path in encodings:
             self._ctl.load(str(path))
         self.add_facts(compiled.facts)
         self._ctl.add("base", [], compiled.rules)
+
+    @property
+    def stats(self) -> SolveStats:
+        """The statistics this session adds to (shared with its side sessions)."""
+        return self._stats
 
     def add_facts(self, facts: Iterable[clingo.Symbol]) -> None:
         """Add facts through the backend (visible to every later grounding)."""
@@ -154,11 +161,13 @@ class HorizonSession:
     # -- solving ------------------------------------------------------------------
 
     def solve(self, *, optimize: bool, bound: int | None = None,
-              time_limit: float | None = None) -> ShotResult:
+              time_limit: float | None = None,
+              assumptions: Sequence[tuple[clingo.Symbol, bool]] = ()) -> ShotResult:
         """Solve at the current horizon.
 
         ``optimize``: minimize cost (else stop at the first model); ``bound``:
-        only models of cost <= bound; ``time_limit``: seconds, None = no limit.
+        only models of cost <= bound; ``time_limit``: seconds, None = no limit;
+        ``assumptions``: atoms fixed true or false for this shot only.
         """
         if time_limit is not None and time_limit <= 0:
             return ShotResult(ShotStatus.INTERRUPTED, None)
@@ -176,14 +185,15 @@ class HorizonSession:
 
         started = time.monotonic()
         deadline = None if time_limit is None else started + time_limit
-        with self._ctl.solve(on_model=on_model, async_=True) as handle:  # type: ignore[union-attr]
+        with self._ctl.solve(assumptions=list(assumptions), on_model=on_model,
+                             async_=True) as handle:  # type: ignore[union-attr]
             # Wait in short slices: Python handles signals (Ctrl-C, SIGTERM) only
             # between calls, so one long wait would delay an interruption.
             finished = False
             try:
                 while not finished:
                     left = _WAIT_SLICE if deadline is None else min(_WAIT_SLICE, deadline - time.monotonic())
-                    if left <= 0:
+                    if left <= 0 or (self.stop_when is not None and self.stop_when()):
                         break
                     finished = handle.wait(left)
             finally:

@@ -1,0 +1,253 @@
+"""Exhaustive search of a ground task's state space: mode O's lower-bound prover.
+
+clingo proves a cost U optimal by refuting "cost < U" over every plan of up to
+floor((U-1)/c_min) steps. On a small ground task with long plans that
+refutation must rule out every ordering of the plan's actions, and it can take
+minutes, although the task has only tens of thousands of reachable states. The
+pinned last view of a view-based run is the typical case (kitchen 1+5, view 3:
+28 candidate actions, 26 steps, 46 000 states; IPC logistics-4: 72 actions, 27
+steps, 93 000 states). Searching the states themselves settles such a task in
+a second.
+
+:func:`astar` runs A* over bit-set states of the ground task clingo grounded
+(the same candidate actions: after reachability, relevance and MODIFY's pins),
+with the bound ``c_min * ceil(open goal literals / k)``, where k is the most
+goal literals one action can make true. The bound is consistent (one action
+closes at most k open goal literals and costs at least c_min), so the first
+goal state taken from the queue is reached at minimal cost, also with
+zero-cost actions; an empty queue proves that no reachable state satisfies
+the goal. Negative action costs are not searched.
+
+The search contributes the minimal cost (a lower bound that is exact) and a
+plan of that cost; :mod:`vbp_asp.solver_optimal` proves clingo's incumbent
+with the former, or, when clingo has none that cheap, has clingo confirm the
+latter on the encoding (the plan as assumptions). The search is bounded by a number of states, so its outcome
+does not depend on the machine's speed; :class:`BackgroundSearch` runs it in a
+separate process next to clingo, which keeps both cores busy and keeps the
+search's memory (about 300 bytes per state) out of the planner's process.
+"""
+
+from __future__ import annotations
+
+import heapq
+import multiprocessing
+import os
+import signal
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from enum import Enum
+from multiprocessing.connection import Connection
+
+from vbp_asp.ground_task import GroundTask
+
+#: How many expansions pass between two looks at the clock and the stop request.
+_CHECK_EVERY = 2048
+#: States searched in process before a child process takes over: small tasks
+#: are settled before clingo solves anything, so their results do not depend on
+#: which prover happens to finish first (about 0.2 s of search at most).
+SYNC_STATES = 10_000
+
+
+class SearchStatus(str, Enum):
+    """How one search ended."""
+
+    OPTIMAL = "optimal"        # a goal state at minimal cost
+    UNSOLVABLE = "unsolvable"  # every reachable state expanded, none satisfies the goal
+    LIMIT = "limit"            # the state budget ran out
+    STOPPED = "stopped"        # time ran out or the caller stopped it
+
+
+@dataclass(frozen=True)
+class SearchResult:
+    """``cost`` and ``plan`` (indices of ground actions): a minimal-cost plan
+    (OPTIMAL only); ``states``: how many distinct states were generated."""
+
+    status: SearchStatus
+    cost: int | None = None
+    plan: tuple[int, ...] = ()
+    states: int = 0
+    seconds: float = 0.0
+
+
+@dataclass(frozen=True)
+class SearchProblem:
+    """A ground task as bit masks over fluent numbers (picklable, clingo-free)."""
+
+    actions: tuple[tuple[int, int, int, int, int], ...]  # (pre, npre, add, del, cost)
+    init: int
+    goal: int
+    ngoal: int
+
+    @staticmethod
+    def of(ground: GroundTask) -> SearchProblem:
+        actions = tuple((_mask(p), _mask(q), _mask(a), _mask(d), c) for p, q, a, d, c in zip(
+            ground.pre, ground.npre, ground.add, ground.delete, ground.cost))
+        return SearchProblem(actions, _mask(ground.init), _mask(ground.goal),
+                             _mask(ground.ngoal))
+
+    @property
+    def searchable(self) -> bool:
+        """A* needs non-negative costs."""
+        return all(action[4] >= 0 for action in self.actions)
+
+
+def _mask(fluents: tuple[int, ...]) -> int:
+    mask = 0
+    for fluent in fluents:
+        mask |= 1 << fluent
+    return mask
+
+
+def astar(problem: SearchProblem, max_states: int, deadline: float | None = None,
+          should_stop: Callable[[], bool] = lambda: False) -> SearchResult:
+    """A* from the initial state; see the module docstring for the bound."""
+    started = time.monotonic()
+    goal, ngoal = problem.goal, problem.ngoal
+    # Applicable iff state & pre == pre and not state & npre; successor
+    # (state & ~del) | add, as in PDDL (an atom both added and deleted holds).
+    actions = [(pre, npre, add, ~delete, cost) for pre, npre, add, delete, cost in problem.actions]
+    c_min = min((a[4] for a in actions), default=0)
+    k = max(((add & goal).bit_count() + (delete & ngoal).bit_count()
+             for _, _, add, delete, _ in problem.actions), default=0)
+
+    def bound(state: int) -> int | None:
+        """Consistent lower bound on the cost to the goal; None: no plan from here."""
+        open_literals = (goal & ~state).bit_count() + (ngoal & state).bit_count()
+        if open_literals == 0:
+            return 0
+        if k == 0:
+            return None
+        return c_min * -(-open_literals // k)
+
+    def result(status: SearchStatus, cost: int | None = None,
+               plan: tuple[int, ...] = ()) -> SearchResult:
+        return SearchResult(status, cost, plan, len(best), time.monotonic() - started)
+
+    def plan_to(state: int) -> tuple[int, ...]:
+        steps: list[int] = []
+        while state != init:
+            _, state, action = best[state]
+            steps.append(action)
+        return tuple(reversed(steps))
+
+    init = problem.init
+    # state -> (cost so far, predecessor on a cheapest known path, action from it)
+    best: dict[int, tuple[int, int, int]] = {init: (0, init, -1)}
+    h0 = bound(init)
+    queue: list[tuple[int, int, int]] = [] if h0 is None else [(h0, 0, init)]
+    expansions = 0
+    while queue:
+        _, negative_cost, state = heapq.heappop(queue)
+        cost = best[state][0]
+        if -negative_cost > cost:
+            continue  # a cheaper path to this state was queued later
+        if goal & state == goal and not ngoal & state:
+            return result(SearchStatus.OPTIMAL, cost, plan_to(state))
+        expansions += 1
+        if expansions % _CHECK_EVERY == 0:
+            if (deadline is not None and time.monotonic() >= deadline) or should_stop():
+                return result(SearchStatus.STOPPED)
+            if len(best) > max_states:
+                return result(SearchStatus.LIMIT)
+        for index, (pre, npre, add, keep, action_cost) in enumerate(actions):
+            if state & pre == pre and not state & npre:
+                successor = (state & keep) | add
+                successor_cost = cost + action_cost
+                known = best.get(successor)
+                if known is None or successor_cost < known[0]:
+                    h = bound(successor)
+                    if h is None:
+                        continue
+                    best[successor] = (successor_cost, state, index)
+                    heapq.heappush(queue, (successor_cost + h, -successor_cost, successor))
+    return result(SearchStatus.UNSOLVABLE)
+
+
+class StateSpaceProver:
+    """The search of one ground task: in process up to :data:`SYNC_STATES`
+    states, then (if undecided) in a :class:`BackgroundSearch` up to
+    ``max_states``. :meth:`poll` gives only a decisive result (OPTIMAL or
+    UNSOLVABLE); a search that ran out of states or time stays silent."""
+
+    def __init__(self, ground: GroundTask, max_states: int, deadline: float | None) -> None:
+        self._result: SearchResult | None = None
+        self._background: BackgroundSearch | None = None
+        problem = SearchProblem.of(ground)
+        if max_states <= 0 or not problem.searchable:
+            return
+        first = astar(problem, min(max_states, SYNC_STATES), deadline)
+        if first.status in (SearchStatus.OPTIMAL, SearchStatus.UNSOLVABLE):
+            self._result = first
+        elif first.status is SearchStatus.LIMIT and max_states > SYNC_STATES:
+            self._background = BackgroundSearch(problem, max_states, deadline)
+
+    def poll(self) -> SearchResult | None:
+        if self._result is None and self._background is not None:
+            found = self._background.poll()
+            if found is not None:
+                self._background.stop()
+                self._background = None
+                if found.status in (SearchStatus.OPTIMAL, SearchStatus.UNSOLVABLE):
+                    self._result = found
+        return self._result
+
+    def stop(self) -> None:
+        if self._background is not None:
+            self._background.stop()
+            self._background = None
+
+
+class BackgroundSearch:
+    """:func:`astar` in a child process; :meth:`poll` gives its result once there.
+
+    The child ignores SIGINT (the parent decides what an interrupt means) and
+    ends by itself when its deadline passes or its parent is gone, so a parent
+    that ends abruptly (``os._exit`` of the hard time limit) leaves nothing
+    running.
+    """
+
+    def __init__(self, problem: SearchProblem, max_states: int, deadline: float | None) -> None:
+        methods = multiprocessing.get_all_start_methods()
+        context = multiprocessing.get_context("fork" if "fork" in methods else "spawn")
+        self._receiver, sender = context.Pipe(duplex=False)
+        self._process = context.Process(target=_child, daemon=True,
+                                        args=(problem, max_states, deadline, sender, os.getpid()))
+        self._process.start()
+        sender.close()
+        self._result: SearchResult | None = None
+
+    def poll(self) -> SearchResult | None:
+        """The result if the child has finished, else None (never blocks)."""
+        if self._result is None:
+            try:
+                if self._receiver.poll():
+                    self._result = self._receiver.recv()
+            except (EOFError, OSError):  # the child died without an answer
+                self._result = SearchResult(SearchStatus.STOPPED)
+        return self._result
+
+    def stop(self) -> None:
+        """End the child (if it still runs) and release its resources."""
+        if self._process.is_alive():
+            self._process.terminate()
+        self._process.join(timeout=1.0)
+        self._receiver.close()
+
+
+def _child(problem: SearchProblem, max_states: int, deadline: float | None,
+           sender: Connection, parent: int) -> None:
+    """The child process's work: search, send the result, exit."""
+    if hasattr(signal, "set_wakeup_fd"):
+        try:  # a forked child must not write into the parent's wakeup pipe
+            signal.set_wakeup_fd(-1)
+        except ValueError:
+            pass
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    outcome = astar(problem, max_states, deadline, should_stop=lambda: os.getppid() != parent)
+    try:
+        sender.send(outcome)
+    except (BrokenPipeError, OSError):
+        pass
+    sender.close()
