@@ -45,6 +45,16 @@ def _positive_float(text: str) -> float:
     return value
 
 
+def _non_negative_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got '{text}'") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got '{text}'")
+    return value
+
+
 def _positive_int(text: str) -> int:
     try:
         value = int(text)
@@ -64,6 +74,9 @@ def _add_solver_options(cmd: argparse.ArgumentParser, default_modes: str) -> Non
     cmd.add_argument("--max-horizon", type=_positive_int, default=200,
                      help="largest horizon (steps) tried per view (default 200)")
     cmd.add_argument("--seed", type=int, default=0, help="clingo's random seed (default 0)")
+    cmd.add_argument("--state-limit", type=_non_negative_int, default=1_500_000,
+                     help="states mode O's exhaustive search may visit, ~300 bytes each "
+                          "(default 1500000; 0: clingo's horizon proof only)")
     cmd.add_argument("--clingo", default="", metavar="'ARGS'",
                      help="options passed to clingo, e.g. --clingo='--opt-strategy=usc'")
 

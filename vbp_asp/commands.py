@@ -32,7 +32,8 @@ from vbp_asp.views import load_views, single_view
 
 def _plan_options(args: argparse.Namespace) -> PlanOptions:
     return PlanOptions(modes=args.modes, timeout=args.timeout, max_horizon=args.max_horizon,
-                       seed=args.seed, clingo_args=args.clingo_args)
+                       seed=args.seed, clingo_args=args.clingo_args,
+                       state_limit=args.state_limit)
 
 
 def _err(text: str) -> None:

@@ -78,6 +78,7 @@ class PlanOptions:
     seed: int = 0
     clingo_args: tuple[str, ...] = ()
     s_improve_budget: float = 2.0
+    state_limit: int = 1_500_000  # mode O's state-space search (SolverOptions.o_state_limit)
 
 
 def expand_modes(modes: str, view_count: int) -> str:
@@ -179,7 +180,8 @@ def _remaining(deadline: float | None) -> float | None:
 def _solver_options(options: PlanOptions, timeout: float | None) -> SolverOptions:
     return SolverOptions(timeout=timeout, max_horizon=options.max_horizon, seed=options.seed,
                          clingo_args=options.clingo_args,
-                         s_improve_budget=options.s_improve_budget)
+                         s_improve_budget=options.s_improve_budget,
+                         o_state_limit=options.state_limit)
 
 
 def _no_plan(task: Task, view: View, view_count: int, outcome: SolveOutcome,

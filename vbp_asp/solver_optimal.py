@@ -311,6 +311,11 @@ class _Search:
         self.emit("state-search", len(result.plan), result.cost)
         self.lower = max(self.lower, result.cost)
         if self.best is None or self.best.cost > result.cost:
+            if len(result.plan) > self.options.max_horizon:
+                # The cheapest plan is longer than allowed: the horizon loop decides.
+                return None if self.best is None else self._bounded(
+                    self.options.max_horizon, f"a plan of cost {result.cost} needs "
+                                              f"{len(result.plan)} steps")
             outcome = self._exact_shot(result)
             if outcome is not None:
                 return outcome
@@ -329,8 +334,6 @@ class _Search:
         """
         assert result.cost is not None
         h = len(result.plan)
-        if h > self.options.max_horizon:
-            return self._bounded_by_space(result)
         if not self.session.extend_to(h, self.clock.deadline):
             return self._timed_out()
         if self.ordered:  # the search's order need not be the canonical one
@@ -348,15 +351,6 @@ class _Search:
         return SolveOutcome(Status.ERROR, reason=(
             f"internal error: the state-space search found a plan of cost {result.cost} "
             f"with {h} steps that the encoding rejects at horizon {h}"))
-
-    def _bounded_by_space(self, result: SearchResult) -> SolveOutcome:
-        """The optimum needs more steps than max_horizon allows."""
-        if self.best is None:
-            return SolveOutcome(Status.TIMEOUT, reason=(
-                f"no plan up to horizon {self.options.max_horizon}; the cheapest plan has "
-                f"{len(result.plan)} steps (state-space search)"))
-        return self._bounded(self.options.max_horizon, f"the cheapest plan, of cost "
-                                                       f"{result.cost}, has {len(result.plan)} steps")
 
     def _timed_out(self) -> SolveOutcome:
         """Time is up: the incumbent (if any) with the bound proven so far (every

@@ -30,14 +30,13 @@ search's memory (about 300 bytes per state) out of the planner's process.
 from __future__ import annotations
 
 import heapq
-import multiprocessing
 import os
+import pickle
 import signal
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from enum import Enum
-from multiprocessing.connection import Connection
 
 from vbp_asp.ground_task import GroundTask
 
@@ -180,7 +179,8 @@ class StateSpaceProver:
         if first.status in (SearchStatus.OPTIMAL, SearchStatus.UNSOLVABLE):
             self._result = first
         elif first.status is SearchStatus.LIMIT and max_states > SYNC_STATES:
-            self._background = BackgroundSearch(problem, max_states, deadline)
+            background = BackgroundSearch(problem, max_states, deadline)
+            self._background = background if background.started else None
 
     def poll(self) -> SearchResult | None:
         if self._result is None and self._background is not None:
@@ -199,55 +199,92 @@ class StateSpaceProver:
 
 
 class BackgroundSearch:
-    """:func:`astar` in a child process; :meth:`poll` gives its result once there.
+    """:func:`astar` in a forked child process; :meth:`poll` gives its result.
 
-    The child ignores SIGINT (the parent decides what an interrupt means) and
-    ends by itself when its deadline passes or its parent is gone, so a parent
-    that ends abruptly (``os._exit`` of the hard time limit) leaves nothing
-    running.
+    A plain ``os.fork`` with a pipe, not :mod:`multiprocessing`: the planner
+    may itself run in a daemonic worker (a process pool), which multiprocessing
+    forbids to have children. The child touches no lock and no clingo object,
+    ignores SIGINT (the parent decides what an interrupt means) and ends by
+    itself when its deadline passes or its parent is gone, so a parent that
+    ends abruptly (``os._exit`` of the hard time limit) leaves nothing running.
+    Where ``fork`` does not exist, :attr:`started` is False and nothing runs.
     """
 
     def __init__(self, problem: SearchProblem, max_states: int, deadline: float | None) -> None:
-        methods = multiprocessing.get_all_start_methods()
-        context = multiprocessing.get_context("fork" if "fork" in methods else "spawn")
-        self._receiver, sender = context.Pipe(duplex=False)
-        self._process = context.Process(target=_child, daemon=True,
-                                        args=(problem, max_states, deadline, sender, os.getpid()))
-        self._process.start()
-        sender.close()
         self._result: SearchResult | None = None
+        self._data = bytearray()
+        self._pid = 0
+        self.started = hasattr(os, "fork")
+        if not self.started:
+            return
+        parent = os.getpid()
+        self._read, write = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child
+            os.close(self._read)
+            _child(problem, max_states, deadline, write, parent)  # never returns
+        os.close(write)
+        os.set_blocking(self._read, False)
+        self._pid = pid
 
     def poll(self) -> SearchResult | None:
         """The result if the child has finished, else None (never blocks)."""
-        if self._result is None:
-            try:
-                if self._receiver.poll():
-                    self._result = self._receiver.recv()
-            except (EOFError, OSError):  # the child died without an answer
-                self._result = SearchResult(SearchStatus.STOPPED)
+        if self._result is not None or not self._pid:
+            return self._result
+        try:
+            while chunk := os.read(self._read, 1 << 16):
+                self._data += chunk
+        except BlockingIOError:
+            return None  # more to come
+        # End of file: the child has written everything and exited (or died).
+        try:
+            found = pickle.loads(bytes(self._data))
+        except (pickle.UnpicklingError, EOFError, ValueError):
+            found = SearchResult(SearchStatus.STOPPED)
+        self._result = found if isinstance(found, SearchResult) else SearchResult(
+            SearchStatus.STOPPED)
+        self._reap(kill=False)
         return self._result
 
     def stop(self) -> None:
         """End the child (if it still runs) and release its resources."""
-        if self._process.is_alive():
-            self._process.terminate()
-        self._process.join(timeout=1.0)
-        self._receiver.close()
+        self._reap(kill=True)
 
-
-def _child(problem: SearchProblem, max_states: int, deadline: float | None,
-           sender: Connection, parent: int) -> None:
-    """The child process's work: search, send the result, exit."""
-    if hasattr(signal, "set_wakeup_fd"):
-        try:  # a forked child must not write into the parent's wakeup pipe
-            signal.set_wakeup_fd(-1)
-        except ValueError:
+    def _reap(self, kill: bool) -> None:
+        if not self._pid:
+            return
+        if kill:
+            try:
+                os.kill(self._pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        try:
+            os.waitpid(self._pid, 0)
+        except ChildProcessError:
             pass
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    outcome = astar(problem, max_states, deadline, should_stop=lambda: os.getppid() != parent)
+        os.close(self._read)
+        self._pid = 0
+        if self._result is None:
+            self._result = SearchResult(SearchStatus.STOPPED)
+
+
+def _child(problem: SearchProblem, max_states: int, deadline: float | None, write: int,
+           parent: int) -> None:
+    """The forked child's work: search, write the pickled result, exit at once."""
+    status = 0
     try:
-        sender.send(outcome)
-    except (BrokenPipeError, OSError):
-        pass
-    sender.close()
+        if hasattr(signal, "set_wakeup_fd"):
+            try:  # the child must not write into the parent's wakeup pipe
+                signal.set_wakeup_fd(-1)
+            except ValueError:
+                pass
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+        outcome = astar(problem, max_states, deadline, should_stop=lambda: os.getppid() != parent)
+        data = memoryview(pickle.dumps(outcome))
+        while data:
+            data = data[os.write(write, data):]
+    except BaseException:  # noqa: BLE001 -- nothing may escape a forked child
+        status = 1
+    finally:
+        os._exit(status)

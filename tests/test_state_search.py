@@ -1,0 +1,135 @@
+"""The state-space prover of mode O (vbp_asp.state_search) on small ground tasks."""
+
+from __future__ import annotations
+
+import time
+
+from clingo import Function
+
+from vbp_asp.ground_task import GroundTask
+from vbp_asp.state_search import (SYNC_STATES, BackgroundSearch, SearchProblem, SearchStatus,
+                                  StateSpaceProver, astar)
+
+
+def ground(actions: list[tuple[str, tuple[int, ...], tuple[int, ...], tuple[int, ...],
+                               tuple[int, ...], int]],
+           init: tuple[int, ...], goal: tuple[int, ...], ngoal: tuple[int, ...] = (),
+           fluents: int = 8) -> GroundTask:
+    """A ground task from (name, pre, npre, add, delete, cost) rows."""
+    return GroundTask(
+        fluents=tuple(Function(f"f{i}") for i in range(fluents)),
+        actions=tuple(Function(row[0]) for row in actions),
+        pre=tuple(row[1] for row in actions), npre=tuple(row[2] for row in actions),
+        add=tuple(row[3] for row in actions), delete=tuple(row[4] for row in actions),
+        cost=tuple(row[5] for row in actions), init=init, goal=goal, reachable=len(actions),
+        ngoal=ngoal)
+
+
+# A road map: 0 -(10)-> 3 directly, or 0 -(2)-> 1 -(3)-> 2 -(1)-> 3.
+ROADS = ground([("direct", (0,), (), (3,), (0,), 10), ("ab", (0,), (), (1,), (0,), 2),
+                ("bc", (1,), (), (2,), (1,), 3), ("cd", (2,), (), (3,), (2,), 1)],
+               init=(0,), goal=(3,))
+
+
+def replay(task: GroundTask, plan: tuple[int, ...]) -> tuple[set[int], int]:
+    state, cost = set(task.init), 0
+    for index in plan:
+        assert set(task.pre[index]) <= state and not set(task.npre[index]) & state
+        state = (state - set(task.delete[index])) | set(task.add[index])
+        cost += task.cost[index]
+    return state, cost
+
+
+def test_the_cheapest_plan_is_found_not_the_shortest() -> None:
+    result = astar(SearchProblem.of(ROADS), max_states=100)
+    assert result.status is SearchStatus.OPTIMAL and result.cost == 6
+    assert [str(ROADS.actions[i]) for i in result.plan] == ["ab", "bc", "cd"]
+    state, cost = replay(ROADS, result.plan)
+    assert 3 in state and cost == 6
+
+
+def test_zero_cost_actions_and_negative_preconditions() -> None:
+    # Free "open" (f1) is needed before "enter" (f2), which needs f3 false; "lock" adds f3.
+    task = ground([("lock", (), (), (3,), (), 0), ("open", (), (), (1,), (), 0),
+                   ("enter", (1,), (3,), (2,), (), 5), ("unlock", (3,), (), (), (3,), 1)],
+                  init=(3,), goal=(2,))
+    result = astar(SearchProblem.of(task), max_states=100)
+    assert result.status is SearchStatus.OPTIMAL and result.cost == 6
+    state, cost = replay(task, result.plan)
+    assert 2 in state and cost == 6
+
+
+def test_negative_goals_are_goals() -> None:
+    task = ground([("on", (), (), (1,), (), 1), ("off", (1,), (), (), (1,), 1),
+                   ("mark", (1,), (), (2,), (), 1)], init=(), goal=(2,), ngoal=(1,))
+    result = astar(SearchProblem.of(task), max_states=100)
+    assert result.status is SearchStatus.OPTIMAL and result.cost == 3
+    state, _ = replay(task, result.plan)
+    assert 2 in state and 1 not in state
+
+
+def test_an_exhausted_state_space_is_unsolvable() -> None:
+    # The seesaw: each action makes one goal atom true and the other false.
+    task = ground([("l", (), (), (0,), (1,), 1), ("r", (), (), (1,), (0,), 1)],
+                  init=(), goal=(0, 1))
+    result = astar(SearchProblem.of(task), max_states=100)
+    assert result.status is SearchStatus.UNSOLVABLE and result.states == 3
+
+
+def counter(bits: int) -> GroundTask:
+    """A binary counter over ``bits`` fluents: 2**bits reachable states, goal all ones
+    reachable only by counting up (unit costs)."""
+    rows = []
+    for i in range(bits):
+        # increment where bit i is the lowest zero: bits below i are one.
+        rows.append((f"inc{i}", tuple(range(i)), (i,), (i,), tuple(range(i)), 1))
+    return ground(rows, init=(), goal=tuple(range(bits)), fluents=bits)
+
+
+def test_the_state_budget_is_kept_and_said() -> None:
+    result = astar(SearchProblem.of(counter(16)), max_states=1000)
+    assert result.status is SearchStatus.LIMIT
+    assert 1000 < result.states < 1000 + 2048 * 16
+    assert astar(SearchProblem.of(counter(8)), max_states=1000).cost == 255
+
+
+def test_negative_costs_are_not_searched() -> None:
+    task = ground([("a", (), (), (0,), (), -1)], init=(), goal=(0,))
+    assert not SearchProblem.of(task).searchable
+    assert StateSpaceProver(task, 1000, None).poll() is None
+
+
+def test_the_child_process_gives_the_in_process_result() -> None:
+    problem = SearchProblem.of(counter(10))
+    here = astar(problem, max_states=10_000)
+    child = BackgroundSearch(problem, 10_000, None)
+    deadline = time.monotonic() + 30
+    while child.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.01)
+    there = child.poll()
+    child.stop()
+    assert there is not None and here.status is there.status is SearchStatus.OPTIMAL
+    assert (here.cost, here.plan, here.states) == (there.cost, there.plan, there.states) \
+        and here.cost == 1023
+
+
+def test_the_prover_decides_small_tasks_in_process() -> None:
+    small = StateSpaceProver(ROADS, 1_000_000, None)
+    result = small.poll()  # no child: the answer is there at once
+    assert result is not None and result.cost == 6
+    off = StateSpaceProver(ROADS, 0, None)
+    assert off.poll() is None
+
+
+def test_the_prover_hands_larger_tasks_to_a_child_and_stops_it() -> None:
+    bits = 15  # 32 768 states: more than the in-process budget
+    assert 2 ** bits > SYNC_STATES
+    prover = StateSpaceProver(counter(bits), 1_000_000, None)
+    deadline = time.monotonic() + 60
+    while prover.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.02)
+    result = prover.poll()
+    assert result is not None and result.cost == 2 ** bits - 1
+    stopped = StateSpaceProver(counter(20), 10_000_000, None)
+    stopped.stop()  # a running child ends at once
+    assert stopped.poll() is None
