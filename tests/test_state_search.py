@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import random
 import time
 
 from clingo import Function
@@ -133,3 +134,42 @@ def test_the_prover_hands_larger_tasks_to_a_child_and_stops_it() -> None:
     stopped = StateSpaceProver(counter(20), 10_000_000, None)
     stopped.stop()  # a running child ends at once
     assert stopped.poll() is None
+
+
+def switches(count: int) -> GroundTask:
+    """``count`` independent switches, all to be turned on: 2**count states. A
+    dear action that turns all on makes the goal-count bound useless (k = count)."""
+    rows = [(f"on{i}", (), (), (i,), (), 1) for i in range(count)]
+    rows.append(("all", (), (), tuple(range(count)), (), 100))
+    return ground(rows, init=(), goal=tuple(range(count)), fluents=count)
+
+
+def test_stubborn_sets_expand_independent_actions_in_one_order() -> None:
+    problem = SearchProblem.of(switches(12))
+    pruned, full = astar(problem, 10**6), astar(problem, 10**6, prune=False)
+    assert pruned.cost == full.cost == 12
+    assert pruned.states <= 2 * 13 and full.states == 2 ** 12
+
+
+def test_stubborn_sets_keep_the_optimum_on_random_tasks() -> None:
+    rng = random.Random(7)
+    for _ in range(400):
+        fluents = rng.randint(2, 6)
+
+        def some() -> tuple[int, ...]:
+            return tuple(f for f in range(fluents) if rng.random() < 0.25)
+
+        rows = []
+        for i in range(rng.randint(1, 8)):
+            pre, add = some(), some() or (rng.randrange(fluents),)
+            npre = tuple(f for f in some() if f not in pre)
+            rows.append((f"a{i}", pre, npre, add, some(), rng.randint(0, 3)))
+        goal = some() or (rng.randrange(fluents),)
+        ngoal = tuple(f for f in some() if f not in goal)
+        task = ground(rows, init=some(), goal=goal, ngoal=ngoal, fluents=fluents)
+        problem = SearchProblem.of(task)
+        pruned, full = astar(problem, 10**5), astar(problem, 10**5, prune=False)
+        assert (pruned.status, pruned.cost) == (full.status, full.cost), rows
+        if pruned.status is SearchStatus.OPTIMAL:
+            state, cost = replay(task, pruned.plan)
+            assert set(goal) <= state and not set(ngoal) & state and cost == pruned.cost
