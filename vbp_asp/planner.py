@@ -148,26 +148,29 @@ def _solve_view(task: Task, view: View, mode: str, pins: Pins, options: PlanOpti
                 deadline: float | None) -> SolveOutcome:
     """Solve one filtered view; view 1 first tries the cheap unsolvability proofs.
 
-    Under a time limit an ``O`` view first gets a quick ``S`` plan (with a
-    quarter of the remaining time at most), so that a search that runs out of
-    time without a plan still leaves one: the result then says that optimality
-    was not proven.
+    Under a time limit an ``O`` view gets three quarters of the remaining time;
+    if it ends without a plan because time ran out, mode ``S`` gets the rest, so
+    that a view whose proof is too hard still leaves a plan: the result then
+    says that optimality was not proven. (Running S first, as before, cost
+    every O view an extra grounding and search, 0.1-0.3 s on the kitchen
+    views, also where O finished at once.)
     """
     if view.index == 1:
         proof = analyse_goal(task)
         if proof is not None:
             return SolveOutcome(Status.UNSOLVABLE, reason=f"view 1: {proof.reason}")
-    fallback: SolveOutcome | None = None
-    if mode == "O" and deadline is not None:
-        fallback = solve(task, "S", pins=pins,
-                         options=_solver_options(options, _remaining(deadline) / 4))
-        if fallback.status is Status.UNSOLVABLE:
-            return fallback
-    outcome = solve(task, mode, pins=pins, options=_solver_options(options, _remaining(deadline)))
-    if outcome.status.has_plan or fallback is None or not fallback.status.has_plan:
+    if mode != "O" or deadline is None:
+        return solve(task, mode, pins=pins, options=_solver_options(options, _remaining(deadline)))
+    remaining = _remaining(deadline)
+    outcome = solve(task, "O", pins=pins,
+                    options=_solver_options(options, None if remaining is None else remaining * 0.75))
+    if outcome.status is not Status.TIMEOUT or _remaining(deadline) <= _DEADLINE_SLACK:
         return outcome
-    if _remaining(deadline) > _DEADLINE_SLACK:
-        return outcome  # O stopped for another reason than time (e.g. the horizon cap)
+    if outcome.reason.startswith("no plan up to"):
+        return outcome  # O stopped at the horizon cap, not for time: S would stop there too
+    fallback = solve(task, "S", pins=pins, options=_solver_options(options, _remaining(deadline)))
+    if not fallback.status.has_plan:
+        return outcome
     return replace(fallback, proof=(f"mode O found no plan in time ({outcome.reason}); "
                                     f"plan from mode S, optimality not proven"),
                    stats=outcome.stats)
