@@ -111,3 +111,18 @@ def test_views_plan_is_valid_on_the_full_task() -> None:
     result = plan_task(solvable, views, PlanOptions(modes="OO"))
     assert result.cost == 2
     assert [str(s) for s in result.plan] == ["(switch_on cheap)", "(use_heater cheap pot)"]
+
+
+def test_pinned_alternatives_let_the_next_view_choose_the_device() -> None:
+    # Both heaters cost the same in view 1: the view cannot tell that only one works.
+    task = parse_task(HEATERS, HEATERS_PROBLEM.replace("(= (heat-cost dear) 5)",
+                                                       "(= (heat-cost dear) 1)"))
+    views = parse_views(HEATER_VIEWS, task)
+    result = plan_task(task, views, PlanOptions(modes="OO", pin_alternatives=True))
+    assert result.status.has_plan and result.cost == 2
+    assert [str(s) for s in result.plan] == ["(switch_on dear)", "(use_heater dear pot)"]
+    view1 = result.views[0]
+    steps = {str(s) for s in (*view1.plan, *view1.outcome.alternatives)}
+    assert steps == {"(use_heater cheap pot)", "(use_heater dear pot)"}
+    assert result.views[1].actions_pinned == 2
+    assert result.views[1].outcome.alternatives == ()  # the last view has no next view

@@ -9,7 +9,7 @@ from clingo import Function
 
 from vbp_asp.ground_task import GroundTask
 from vbp_asp.state_search import (SYNC_STATES, BackgroundSearch, SearchProblem, SearchStatus,
-                                  StateSpaceProver, astar)
+                                  StateSpaceProver, astar, optimal_actions)
 
 
 def ground(actions: list[tuple[str, tuple[int, ...], tuple[int, ...], tuple[int, ...],
@@ -173,3 +173,14 @@ def test_stubborn_sets_keep_the_optimum_on_random_tasks() -> None:
         if pruned.status is SearchStatus.OPTIMAL:
             state, cost = replay(task, pruned.plan)
             assert set(goal) <= state and not set(ngoal) & state and cost == pruned.cost
+
+
+def test_optimal_actions_are_the_union_of_all_cheapest_plans() -> None:
+    # Two routes of cost 3 from 0 to 3 (via 1 or via 2), one of cost 10, one of cost 4.
+    task = ground([("a1", (0,), (), (1,), (0,), 1), ("b1", (1,), (), (3,), (1,), 2),
+                   ("a2", (0,), (), (2,), (0,), 2), ("b2", (2,), (), (3,), (2,), 1),
+                   ("direct", (0,), (), (3,), (0,), 10), ("a4", (0,), (), (4,), (0,), 2),
+                   ("b4", (4,), (), (3,), (4,), 2)], init=(0,), goal=(3,))
+    found = optimal_actions(SearchProblem.of(task), 3, 1000)
+    assert found is not None and {str(task.actions[i]) for i in found} == {"a1", "b1", "a2", "b2"}
+    assert optimal_actions(SearchProblem.of(counter(12)), 2 ** 12 - 1, 100) is None

@@ -77,6 +77,9 @@ def _add_solver_options(cmd: argparse.ArgumentParser, default_modes: str) -> Non
     cmd.add_argument("--state-limit", type=_non_negative_int, default=1_500_000,
                      help="states mode O's exhaustive search may visit, ~300 bytes each "
                           "(default 1500000; 0: clingo's horizon proof only)")
+    cmd.add_argument("--pin-alternatives", action="store_true",
+                     help="where a view's cost is minimal and its state space small, MODIFY "
+                          "pins the steps of every plan of that cost, not only the plan's")
     cmd.add_argument("--clingo", default="", metavar="'ARGS'",
                      help="options passed to clingo, e.g. --clingo='--opt-strategy=usc'")
 

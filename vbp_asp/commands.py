@@ -33,7 +33,7 @@ from vbp_asp.views import load_views, single_view
 def _plan_options(args: argparse.Namespace) -> PlanOptions:
     return PlanOptions(modes=args.modes, timeout=args.timeout, max_horizon=args.max_horizon,
                        seed=args.seed, clingo_args=args.clingo_args,
-                       state_limit=args.state_limit)
+                       state_limit=args.state_limit, pin_alternatives=args.pin_alternatives)
 
 
 def _err(text: str) -> None:

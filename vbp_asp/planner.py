@@ -79,6 +79,7 @@ class PlanOptions:
     clingo_args: tuple[str, ...] = ()
     s_improve_budget: float = 2.0
     state_limit: int = 1_500_000  # mode O's state-space search (SolverOptions.o_state_limit)
+    pin_alternatives: bool = False  # MODIFY pins every minimal-cost plan (SolverOptions)
 
 
 def expand_modes(modes: str, view_count: int) -> str:
@@ -120,7 +121,10 @@ def plan_task(
         view_started = time.monotonic()
         program = view_program(task, view, offer, mode)
         filtered, pins = program.filtered, program.pins
-        outcome = _solve_view(filtered.task, view, mode, pins, options, deadline)
+        # Alternatives only matter where a next view reads them.
+        view_options = replace(options, pin_alternatives=options.pin_alternatives
+                               and view.index < len(spec.views))
+        outcome = _solve_view(filtered.task, view, mode, pins, view_options, deadline)
         record = ViewResult(
             index=view.index,
             mode=mode,
@@ -138,7 +142,7 @@ def plan_task(
             on_program(program, record)
         if not outcome.status.has_plan:
             return _no_plan(task, view, len(spec.views), outcome, records, started)
-        offer = modify(task, offer, filtered, outcome.plan)
+        offer = modify(task, offer, filtered, (*outcome.plan, *outcome.alternatives))
 
     assert outcome is not None
     return _final(task, outcome, records, started)
@@ -184,7 +188,8 @@ def _solver_options(options: PlanOptions, timeout: float | None) -> SolverOption
     return SolverOptions(timeout=timeout, max_horizon=options.max_horizon, seed=options.seed,
                          clingo_args=options.clingo_args,
                          s_improve_budget=options.s_improve_budget,
-                         o_state_limit=options.state_limit)
+                         o_state_limit=options.state_limit,
+                         pin_alternatives=options.pin_alternatives)
 
 
 def _no_plan(task: Task, view: View, view_count: int, outcome: SolveOutcome,

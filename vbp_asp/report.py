@@ -45,6 +45,7 @@ def view_json(record: ViewResult) -> dict[str, Any]:
         "ground_seconds": round(out.stats.ground_seconds, 4),
         "solve_seconds": round(out.stats.solve_seconds, 4),
         "searched_states": out.stats.searched_states,
+        "alternatives": [str(step) for step in out.alternatives],
         "seconds": round(record.seconds, 4),
     }
 

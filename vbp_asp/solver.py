@@ -30,9 +30,10 @@ from vbp_asp.result import SolveOutcome, SolveStats, Status
 from vbp_asp.solver_common import (Clock, EventCallback, SolverEvent, SolverOptions, emitter,
                                    log)
 from vbp_asp.solver_optimal import solve_optimal
-from vbp_asp.solver_satisficing import solve_satisficing
-from vbp_asp.solver_session import HorizonSession
-from vbp_asp.task import Literal, Pins, Task
+from vbp_asp.solver_satisficing import settled_small, solve_satisficing
+from vbp_asp.solver_session import HorizonSession, ground_action
+from vbp_asp.state_search import SearchProblem, optimal_actions
+from vbp_asp.task import GroundAction, Literal, Pins, Task
 from vbp_asp.validate import validate_plan
 
 __all__ = ["SolverEvent", "SolverOptions", "solve"]
@@ -67,10 +68,40 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
             return _side_session(compiled, mutexes, kind, options, stats, extra)
         outcome = solve_optimal(task, session, ground, clock, options, emit, open_session)
     else:
-        outcome = solve_satisficing(task, session, clock, options.max_horizon,
-                                    options.s_improve_budget, emit)
+        small = None
+        if options.o_state_limit > 0:
+            small = settled_small(task, session, ground, clock, options.max_horizon, emit)
+        outcome = small or solve_satisficing(task, session, clock, options.max_horizon,
+                                             options.s_improve_budget, emit)
     outcome.stats = stats
+    if options.pin_alternatives and _cost_is_minimal(letter, outcome):
+        outcome.alternatives = _alternatives(ground, outcome)
     return _checked(task, outcome)
+
+
+#: States :func:`_alternatives` may look at (it keeps every edge: ~100 bytes each).
+ALTERNATIVE_STATES = 20_000
+
+
+def _cost_is_minimal(letter: str, outcome: SolveOutcome) -> bool:
+    """Proven in mode O; in mode S when the state-space search settled the task
+    (only :func:`settled_small` records searched states there)."""
+    if not outcome.status.has_plan or outcome.cost is None:
+        return False
+    return outcome.optimal or (letter == "S" and outcome.stats.searched_states > 0)
+
+
+def _alternatives(ground: GroundTask, outcome: SolveOutcome) -> tuple[GroundAction, ...]:
+    """The steps of every other minimal-cost plan that the plan does not have."""
+    assert outcome.cost is not None
+    problem = SearchProblem.of(ground)
+    if not problem.searchable:
+        return ()
+    found = optimal_actions(problem, outcome.cost, ALTERNATIVE_STATES)
+    if found is None:
+        return ()
+    steps = {ground_action(ground.actions[index]) for index in found} - set(outcome.plan)
+    return tuple(sorted(steps, key=str))
 
 
 def _side_session(compiled: CompiledTask, mutexes: list[Symbol], kind: str,

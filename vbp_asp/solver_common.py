@@ -36,6 +36,9 @@ class SolverOptions:
     - ``o_state_limit``: most states mode O's exhaustive state-space search
       (:mod:`vbp_asp.state_search`) may generate, about 300 bytes each, in a
       child process (0: no such search).
+    - ``pin_alternatives``: when the cost found is minimal and the state space
+      small, also report the actions of every other plan of that cost
+      (``SolveOutcome.alternatives``, :func:`vbp_asp.state_search.optimal_actions`).
     - ``zero_cost_slack``: with zero-cost actions (no step bound follows from the
       costs) mode O stops after this many consecutive horizons without a
       cheaper plan, unless the LM-cut bound proves the plan optimal first.
@@ -51,6 +54,7 @@ class SolverOptions:
     o_proof_budget: float | None = None
     zero_cost_slack: int = 10
     o_state_limit: int = 1_500_000
+    pin_alternatives: bool = False
 
 
 @dataclass(frozen=True)

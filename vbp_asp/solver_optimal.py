@@ -56,7 +56,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from clingo import Function, Number
+from clingo import Function
 
 from vbp_asp.ground_task import GroundTask, landmark_facts
 from vbp_asp.lmcut import lmcut
@@ -327,27 +327,22 @@ class _Search:
         """clingo's model for the search's plan of cost C* (no cheaper incumbent).
 
         Finding a plan at exactly the optimal horizon is what clingo is slowest
-        at (every step must be filled, under the bound), so the search's plan
-        goes in as assumptions (``occurs(A,t)`` for its steps); clingo then
-        confirms it on the encoding, cost included. None when the model is in
-        hand (the caller proves it), an outcome otherwise.
+        at (every step must be filled, under the bound), so clingo only confirms
+        the search's plan (:meth:`HorizonSession.confirm`). None when the model
+        is in hand (the caller proves it), an outcome otherwise.
         """
         assert result.cost is not None
         h = len(result.plan)
-        if not self.session.extend_to(h, self.clock.deadline):
-            return self._timed_out()
         if self.ordered:  # the search's order need not be the canonical one
             self.session.set_external(Function("order_on"), False)
-        assumptions = [(Function("occurs", [self.ground.actions[action], Number(t)]), True)
-                       for t, action in enumerate(result.plan, start=1)]
         self.emit("horizon", h, result.cost)
-        shot = self.session.solve(optimize=False, bound=result.cost,
-                                  time_limit=self.clock.remaining(), assumptions=assumptions)
+        shot = self.session.confirm([self.ground.actions[i] for i in result.plan], result.cost,
+                                    self.clock.deadline, self.clock.remaining())
+        if shot is None or shot.status is ShotStatus.INTERRUPTED:
+            return self._timed_out()
         if shot.model is not None:
             self._offer(shot.model, h)
             return None
-        if shot.status is ShotStatus.INTERRUPTED:
-            return self._timed_out()
         return SolveOutcome(Status.ERROR, reason=(
             f"internal error: the state-space search found a plan of cost {result.cost} "
             f"with {h} steps that the encoding rejects at horizon {h}"))

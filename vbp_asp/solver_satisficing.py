@@ -22,9 +22,11 @@ from __future__ import annotations
 import time
 
 from vbp_asp.elimination import eliminate_actions
+from vbp_asp.ground_task import GroundTask
 from vbp_asp.result import SolveOutcome, Status
-from vbp_asp.solver_common import Clock, Emit, timed_out
+from vbp_asp.solver_common import Clock, Emit, log, timed_out
 from vbp_asp.solver_session import HorizonSession, Model, ShotStatus
+from vbp_asp.state_search import SearchProblem, SearchStatus, astar, budget
 from vbp_asp.task import Task
 
 #: Seconds per horizon in the first round; growth per round; share of the i-th
@@ -43,6 +45,49 @@ STALE_HORIZONS = 2
 #: visitall-7 27 vs 26).
 IMPROVE_FACTOR = 2.0
 IMPROVE_MIN = 0.1
+#: Before any horizon, mode S searches the state space of small tasks up to this
+#: many states, fewer with many candidate actions (at most SMALL_TASK_WORK / actions):
+#: a few hundredths of a second (:func:`settled_small`).
+SMALL_TASK_STATES = 5_000
+SMALL_TASK_WORK = 500_000
+
+
+def settled_small(task: Task, session: HorizonSession, ground: GroundTask, clock: Clock,
+                  max_horizon: int, emit: Emit) -> SolveOutcome | None:
+    """The outcome of a small task settled by state-space search, or None.
+
+    A view 1 of a few actions or a pinned last view often has only hundreds of
+    reachable states; :func:`vbp_asp.state_search.astar` then finds a
+    minimal-cost plan (or proves that none exists) faster than the first
+    exists-step horizon is solved, and clingo confirms that plan on this
+    session's encoding (:meth:`HorizonSession.confirm`). Mode S claims no
+    optimality even so (``optimal`` stays False), but the plan it returns is
+    the cheapest there is, which also spares later views the dearer
+    refinements a merely good plan can lock them into.
+    """
+    problem = SearchProblem.of(ground)
+    if not problem.searchable:
+        return None
+    found = astar(problem, budget(SMALL_TASK_STATES, SMALL_TASK_WORK, len(problem.actions)),
+                  clock.deadline)
+    if found.status is SearchStatus.UNSOLVABLE:
+        return SolveOutcome(Status.UNSOLVABLE, reason=(
+            f"no reachable state satisfies the goal (exhaustive search of all "
+            f"{found.states} states of the ground task)"))
+    if found.status is not SearchStatus.OPTIMAL or found.cost is None \
+            or len(found.plan) > max_horizon:
+        return None
+    shot = session.confirm([ground.actions[i] for i in found.plan], found.cost, clock.deadline,
+                           clock.remaining())
+    if shot is None or shot.model is None:
+        if shot is not None and shot.status is not ShotStatus.INTERRUPTED:
+            log.error("internal error: the encoding rejects the state-space search's plan")
+        return None
+    emit("plan", len(found.plan), shot.model.cost)
+    session.stats.searched_states = found.states
+    return SolveOutcome(Status.SOLVED, shot.model.plan, shot.model.cost, optimal=False,
+                        proof=f"cheapest plan of the state-space search ({found.states} "
+                              f"states); mode S claims no optimality")
 
 
 def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_horizon: int,

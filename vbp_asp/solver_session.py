@@ -212,6 +212,19 @@ class HorizonSession:
             return ShotResult(ShotStatus.OPTIMAL, model)
         return ShotResult(ShotStatus.SAT, model)
 
+    def confirm(self, plan: Sequence[clingo.Symbol], bound: int, deadline: float | None,
+                time_limit: float | None) -> ShotResult | None:
+        """A model for a known plan (candidate action symbols, one per step) at
+        horizon ``len(plan)`` and cost <= ``bound``: the plan goes in as
+        assumptions (``occurs(A,t)``), so clingo checks it on the encoding, cost
+        included, instead of searching. None: grounding ran past ``deadline``."""
+        if not self.extend_to(len(plan), deadline):
+            return None
+        assumptions = [(Function("occurs", [action, Number(t)]), True)
+                       for t, action in enumerate(plan, start=1)]
+        return self.solve(optimize=False, bound=bound, time_limit=time_limit,
+                          assumptions=assumptions)
+
     def _record_size(self) -> None:
         if not self._size_stats:
             return
@@ -230,13 +243,13 @@ class HorizonSession:
             if symbol.name == "occurs" and len(symbol.arguments) == 2:
                 act, t = symbol.arguments
                 by_step.setdefault(t.number, []).append(act)
-        steps = tuple(tuple(_ground_action(a) for a in sorted(by_step[t], key=self._aid.__getitem__))
+        steps = tuple(tuple(ground_action(a) for a in sorted(by_step[t], key=self._aid.__getitem__))
                       for t in sorted(by_step))
         cost = sum(self._costs[a] for acts in by_step.values() for a in acts)
         return Model(tuple(a for step in steps for a in step), steps, cost)
 
 
-def _ground_action(act: clingo.Symbol) -> GroundAction:
+def ground_action(act: clingo.Symbol) -> GroundAction:
     name, *args = (a.string for a in act.arguments)
     return GroundAction(name, tuple(args))
 

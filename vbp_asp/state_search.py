@@ -44,11 +44,20 @@ from enum import Enum
 from vbp_asp.ground_task import GroundTask
 
 #: How many expansions pass between two looks at the clock and the stop request.
-_CHECK_EVERY = 2048
+_CHECK_EVERY = 256
 #: States searched in process before a child process takes over: small tasks
 #: are settled before clingo solves anything, so their results do not depend on
-#: which prover happens to finish first (about 0.2 s of search at most).
+#: which prover happens to finish first. Each state costs time in proportion to
+#: the candidate actions, so the budget shrinks with them (:func:`budget`):
+#: about 0.1-0.2 s of search at most.
 SYNC_STATES = 10_000
+SYNC_WORK = 2_000_000
+
+
+def budget(states: int, work: int, actions: int) -> int:
+    """``states``, or fewer where each state has many actions to test:
+    at most ``work // actions``."""
+    return max(1, min(states, work // max(1, actions)))
 
 
 class SearchStatus(str, Enum):
@@ -140,7 +149,8 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
     h0 = bound(init)
     queue: list[tuple[int, int, int]] = [] if h0 is None else [(h0, 0, init)]
     expansions = 0
-    pruning = StubbornSets(problem) if prune and problem.actions else None
+    successors = _SuccessorIndex(actions)
+    pruning = StubbornSets(problem, successors) if prune and problem.actions else None
     candidates: list[tuple[int, tuple[int, int, int, int, int]]] = []
     while queue:
         _, negative_cost, state = heapq.heappop(queue)
@@ -150,11 +160,11 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
         if goal & state == goal and not ngoal & state:
             return result(SearchStatus.OPTIMAL, cost, plan_to(state))
         expansions += 1
-        if expansions % _CHECK_EVERY == 0:
-            if (deadline is not None and time.monotonic() >= deadline) or should_stop():
-                return result(SearchStatus.STOPPED)
-            if len(best) > max_states:
-                return result(SearchStatus.LIMIT)
+        if len(best) > max_states:
+            return result(SearchStatus.LIMIT)
+        if expansions % _CHECK_EVERY == 0 and (
+                (deadline is not None and time.monotonic() >= deadline) or should_stop()):
+            return result(SearchStatus.STOPPED)
         if pruning is not None:
             chosen = pruning.stubborn(state)
             if chosen is None:
@@ -162,7 +172,7 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
             else:
                 candidates = [(i, actions[i]) for i in _members(chosen)]
         for index, (pre, npre, add, keep, action_cost) in (
-                enumerate(actions) if pruning is None else candidates):
+                successors.candidates(state) if pruning is None else candidates):
             if state & pre == pre and not state & npre:
                 successor = (state & keep) | add
                 successor_cost = cost + action_cost
@@ -174,6 +184,98 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
                     best[successor] = (successor_cost, state, index)
                     heapq.heappush(queue, (successor_cost + h, -successor_cost, successor))
     return result(SearchStatus.UNSOLVABLE)
+
+
+def optimal_actions(problem: SearchProblem, cost: int, max_states: int) -> set[int] | None:
+    """Every action that occurs in some plan of cost ``cost`` (the minimum), or
+    None if more than ``max_states`` states would have to be looked at.
+
+    The states with g + bound <= cost are explored (Dijkstra, no pruning: every
+    plan counts), exact costs to the goal computed backwards over the edges
+    found, and an edge s -a-> t is on a cheapest plan iff
+    g(s) + cost(a) + h*(t) == cost. Every state of a cheapest plan lies in the
+    explored region (the bound is admissible), so nothing is missed, and every
+    edge reported is on a real plan of that cost.
+    """
+    goal, ngoal = problem.goal, problem.ngoal
+    actions = [(pre, npre, add, ~delete, c) for pre, npre, add, delete, c in problem.actions]
+    c_min = min((a[4] for a in actions), default=0)
+    k = max(((add & goal).bit_count() + (delete & ngoal).bit_count()
+             for _, _, add, delete, _ in problem.actions), default=0)
+
+    def bound(state: int) -> int:
+        open_literals = (goal & ~state).bit_count() + (ngoal & state).bit_count()
+        if open_literals == 0:
+            return 0
+        return cost + 1 if k == 0 else c_min * -(-open_literals // k)
+
+    successors = _SuccessorIndex(actions)
+    g = {problem.init: 0}
+    edges: list[tuple[int, int, int, int]] = []  # (state, action, successor, action cost)
+    queue = [(0, problem.init)]
+    while queue:
+        g_state, state = heapq.heappop(queue)
+        if g_state > g[state]:
+            continue
+        if goal & state == goal and not ngoal & state:
+            continue  # plans end here; a cheapest plan does not pass through a goal
+        for index, (pre, npre, add, keep, action_cost) in successors.candidates(state):
+            if state & pre == pre and not state & npre:
+                successor = (state & keep) | add
+                g_next = g_state + action_cost
+                if g_next + bound(successor) > cost:
+                    continue
+                edges.append((state, index, successor, action_cost))
+                if g_next < g.get(successor, cost + 1):
+                    g[successor] = g_next
+                    if len(g) > max_states:
+                        return None
+                    heapq.heappush(queue, (g_next, successor))
+    # Exact cost to the goal within the region, backwards from the goal states.
+    into: dict[int, list[tuple[int, int]]] = {}
+    for state, _, successor, action_cost in edges:
+        into.setdefault(successor, []).append((state, action_cost))
+    to_goal = {state: 0 for state in g if goal & state == goal and not ngoal & state}
+    queue = [(0, state) for state in to_goal]
+    while queue:
+        h_state, state = heapq.heappop(queue)
+        if h_state > to_goal[state]:
+            continue
+        for before, action_cost in into.get(state, ()):
+            h_before = h_state + action_cost
+            if h_before < to_goal.get(before, cost + 1):
+                to_goal[before] = h_before
+                heapq.heappush(queue, (h_before, before))
+    return {index for state, index, successor, action_cost in edges
+            if successor in to_goal and g[state] + action_cost + to_goal[successor] == cost}
+
+
+class _SuccessorIndex:
+    """The actions worth testing in a state: each action is filed under one of
+    its preconditions (the lowest fluent), so a state looks only at the actions
+    filed under its true fluents, plus those without preconditions. With
+    hundreds of candidate actions (an unpinned view) this is 5-20x fewer tests
+    than trying every action."""
+
+    def __init__(self, actions: list[tuple[int, int, int, int, int]]) -> None:
+        self._free: list[tuple[int, tuple[int, int, int, int, int]]] = []
+        self._filed: dict[int, list[tuple[int, tuple[int, int, int, int, int]]]] = {}
+        for index, action in enumerate(actions):
+            pre = action[0]
+            if pre:
+                key = (pre & -pre).bit_length() - 1
+                self._filed.setdefault(key, []).append((index, action))
+            else:
+                self._free.append((index, action))
+        self._keys = 0
+        for key in self._filed:
+            self._keys |= 1 << key
+
+    def candidates(self, state: int) -> list[tuple[int, tuple[int, int, int, int, int]]]:
+        found = list(self._free)
+        for key in _members(state & self._keys):
+            found += self._filed[key]
+        return found
 
 
 def _members(mask: int) -> list[int]:
@@ -207,8 +309,9 @@ class StubbornSets:
     TRIAL = 1000
     MIN_RATIO = 0.2
 
-    def __init__(self, problem: SearchProblem) -> None:
+    def __init__(self, problem: SearchProblem, successors: _SuccessorIndex) -> None:
         self._actions = problem.actions
+        self._successors = successors
         self._goal, self._ngoal = problem.goal, problem.ngoal
         width = max([problem.goal.bit_length(), problem.ngoal.bit_length(),
                      problem.init.bit_length()]
@@ -273,9 +376,10 @@ class StubbornSets:
             todo |= new
         if self._states < self.TRIAL:
             self._states += 1
-            applicable = [state & p == p and not state & q for p, q, _, _, _ in self._actions]
-            self._seen += sum(applicable)
-            self._kept += sum(1 for i in _members(chosen) if applicable[i])
+            applicable = [index for index, (p, q, _, _, _) in self._successors.candidates(state)
+                          if state & p == p and not state & q]
+            self._seen += len(applicable)
+            self._kept += sum(1 for index in applicable if chosen >> index & 1)
             if self._states == self.TRIAL and self._seen and \
                     self._kept > (1 - self.MIN_RATIO) * self._seen:
                 return None
@@ -284,7 +388,7 @@ class StubbornSets:
 
 class StateSpaceProver:
     """The search of one ground task: in process up to :data:`SYNC_STATES`
-    states, then (if undecided) in a :class:`BackgroundSearch` up to
+    states (fewer with many actions), then (if undecided) in a :class:`BackgroundSearch` up to
     ``max_states``. :meth:`poll` gives only a decisive result (OPTIMAL or
     UNSOLVABLE); a search that ran out of states or time stays silent."""
 
@@ -294,10 +398,11 @@ class StateSpaceProver:
         problem = SearchProblem.of(ground)
         if max_states <= 0 or not problem.searchable:
             return
-        first = astar(problem, min(max_states, SYNC_STATES), deadline)
+        here = min(max_states, budget(SYNC_STATES, SYNC_WORK, len(problem.actions)))
+        first = astar(problem, here, deadline)
         if first.status in (SearchStatus.OPTIMAL, SearchStatus.UNSOLVABLE):
             self._result = first
-        elif first.status is SearchStatus.LIMIT and max_states > SYNC_STATES:
+        elif first.status is SearchStatus.LIMIT and max_states > here:
             background = BackgroundSearch(problem, max_states, deadline)
             self._background = background if background.started else None
 
