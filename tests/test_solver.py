@@ -147,9 +147,8 @@ def test_no_plan_up_to_the_horizon_is_a_timeout_not_unsolvable() -> None:
       (:action r :parameters () :precondition () :effect (and (right) (not (left)))))"""
     problem = "(define (problem p) (:domain seesaw) (:init) (:goal (and (left) (right))))"
     task = parse_task(domain, problem)
-    for mode, options in (("S", SolverOptions(max_horizon=5)),
-                          ("O", SolverOptions(max_horizon=5, o_state_limit=0))):
-        outcome = solve(task, mode, options=options)
+    for mode in "OS":  # without the state-space search, which proves it unsolvable (below)
+        outcome = solve(task, mode, options=SolverOptions(max_horizon=5, o_state_limit=0))
         assert outcome.status is Status.TIMEOUT
         assert outcome.reason == "no plan up to horizon 5"
 
@@ -162,10 +161,11 @@ def test_an_exhausted_state_space_proves_unsolvable() -> None:
       (:action l :parameters () :precondition () :effect (and (left) (not (right))))
       (:action r :parameters () :precondition () :effect (and (right) (not (left)))))"""
     problem = "(define (problem p) (:domain seesaw) (:init) (:goal (and (left) (right))))"
-    outcome = solve(parse_task(domain, problem), "O", options=SolverOptions(max_horizon=5))
-    assert outcome.status is Status.UNSOLVABLE
-    assert outcome.reason == ("no reachable state satisfies the goal (exhaustive search of all "
-                              "3 states of the ground task)")
+    for mode in "OS":
+        outcome = solve(parse_task(domain, problem), mode, options=SolverOptions(max_horizon=5))
+        assert outcome.status is Status.UNSOLVABLE
+        assert outcome.reason == ("no reachable state satisfies the goal (exhaustive search of "
+                                  "all 3 states of the ground task)")
 
 
 def test_the_goal_true_initially_needs_no_step() -> None:
