@@ -1,5 +1,9 @@
 """Mode S: a good plan fast, no optimality claim.
 
+A small task (few hundred reachable states: a view 1, a pinned last view) is
+first settled by state-space search (:func:`settled_small`); clingo confirms
+the plan found. Otherwise:
+
 The encoding is relaxed exists-step (``exists_step.lp``): the actions of a step
 run in a fixed order and may use each other's effects, so plans need few steps.
 The driver grows the horizon until the first one with a plan (without
