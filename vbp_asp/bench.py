@@ -170,7 +170,10 @@ def main(argv: Sequence[str]) -> int:
         suites = build_suites(options)
         meta = machine_meta(options, "vbp-asp bench " + shlex.join(args))
         (out / "meta.json").write_text(json.dumps(meta, indent=2), encoding="utf-8")
-        records = run_all(options, suites, progress)
+        run_all(options, suites, progress)
+        # The report reads what runs.csv holds (times rounded there), so that
+        # --report-only rebuilds it byte for byte.
+        records = read_records(out / "runs.csv")
         meta["load_after"] = load_average()
         (out / "meta.json").write_text(json.dumps(meta, indent=2), encoding="utf-8")
     found = write_report(options, records, meta, progress)
