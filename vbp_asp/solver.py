@@ -32,7 +32,7 @@ from vbp_asp.solver_common import (Clock, EventCallback, SolverEvent, SolverOpti
 from vbp_asp.solver_optimal import solve_optimal
 from vbp_asp.solver_satisficing import settled_small, solve_satisficing
 from vbp_asp.solver_session import HorizonSession, ground_action
-from vbp_asp.state_search import SearchProblem, optimal_actions
+from vbp_asp.state_search import SearchProblem, StateSpaceProver, optimal_actions
 from vbp_asp.task import GroundAction, Literal, Pins, Task
 from vbp_asp.validate import validate_plan
 
@@ -60,17 +60,32 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
     if unreachable:
         return SolveOutcome(Status.UNSOLVABLE, stats=stats,
                             reason=_unreachable_reason(unreachable[0]))
-    mutexes = mutex_facts(task, ground)
-    session.add_facts(mutexes)
     emit = emitter(on_event, clock)
+    # The verified mutexes are redundant constraints for clingo's search; a task
+    # that the state-space search settles at once does not need them (their
+    # synthesis is ~0.05 s per kitchen view), so they are computed on demand.
+    known: list[list[Symbol]] = []
+
+    def mutexes() -> list[Symbol]:
+        if not known:
+            known.append(mutex_facts(task, ground))
+        return known[0]
+
     if letter == "O":
+        prover = StateSpaceProver(ground, options.o_state_limit, clock.deadline)
+        if prover.poll() is None:
+            session.add_facts(mutexes())
+
         def open_session(kind: str, extra: tuple[str, ...] = ()) -> tuple[HorizonSession, GroundTask]:
-            return _side_session(compiled, mutexes, kind, options, stats, extra)
-        outcome = solve_optimal(task, session, ground, clock, options, emit, open_session)
+            return _side_session(compiled, mutexes(), kind, options, stats, extra)
+        outcome = solve_optimal(task, session, ground, clock, options, emit, open_session,
+                                prover)
     else:
         small = None
         if options.o_state_limit > 0:
             small = settled_small(task, session, ground, clock, options.max_horizon, emit)
+        if small is None:
+            session.add_facts(mutexes())
         outcome = small or solve_satisficing(task, session, clock, options.max_horizon,
                                              options.s_improve_budget, emit)
     outcome.stats = stats

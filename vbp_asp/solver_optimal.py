@@ -82,23 +82,25 @@ PORTFOLIO_ARGUMENTS = ("--configuration=frumpy",)
 
 
 def solve_optimal(task: Task, session: HorizonSession, ground: GroundTask, clock: Clock,
-                  options: SolverOptions, emit: Emit, open_session: OpenSession) -> SolveOutcome:
-    """Mode O on a session whose ``base`` is grounded (see the module docstring)."""
-    bound = lmcut(len(ground.fluents), ground.init, ground.goal, ground.relaxed())
-    if bound.value is None:
-        return SolveOutcome(Status.UNSOLVABLE, reason="the goal is unreachable even when "
-                                                     "deletes are ignored (delete relaxation)")
-    _add_derived_facts(session, ground, bound.cuts)
-
-    def open_member() -> HorizonSession:
-        member, _ = open_session("O", PORTFOLIO_ARGUMENTS)
-        _add_derived_facts(member, ground, bound.cuts)
-        return member
-
-    prover = StateSpaceProver(ground, options.o_state_limit, clock.deadline)
-    search = _Search(task, session, ground, bound.value, clock, options, emit, open_session,
-                     open_member, prover)
+                  options: SolverOptions, emit: Emit, open_session: OpenSession,
+                  prover: StateSpaceProver) -> SolveOutcome:
+    """Mode O on a session whose ``base`` is grounded (see the module docstring);
+    ``prover`` is the state-space search of the same ground task, started; it is
+    stopped on every way out."""
     try:
+        bound = lmcut(len(ground.fluents), ground.init, ground.goal, ground.relaxed())
+        if bound.value is None:
+            return SolveOutcome(Status.UNSOLVABLE, reason="the goal is unreachable even when "
+                                                         "deletes are ignored (delete relaxation)")
+        _add_derived_facts(session, ground, bound.cuts)
+
+        def open_member() -> HorizonSession:
+            member, _ = open_session("O", PORTFOLIO_ARGUMENTS)
+            _add_derived_facts(member, ground, bound.cuts)
+            return member
+
+        search = _Search(task, session, ground, bound.value, clock, options, emit,
+                         open_session, open_member, prover)
         return search.run()
     finally:
         prover.stop()

@@ -53,7 +53,7 @@ IMPROVE_MIN = 0.1
 #: many states, fewer with many candidate actions (at most SMALL_TASK_WORK / actions):
 #: a few hundredths of a second (:func:`settled_small`).
 SMALL_TASK_STATES = 5_000
-SMALL_TASK_WORK = 500_000
+SMALL_TASK_WORK = 150_000
 
 
 def settled_small(task: Task, session: HorizonSession, ground: GroundTask, clock: Clock,
