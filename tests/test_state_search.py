@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import multiprocessing
 import random
 import time
 
@@ -184,3 +185,21 @@ def test_optimal_actions_are_the_union_of_all_cheapest_plans() -> None:
     found = optimal_actions(SearchProblem.of(task), 3, 1000)
     assert found is not None and {str(task.actions[i]) for i in found} == {"a1", "b1", "a2", "b2"}
     assert optimal_actions(SearchProblem.of(counter(12)), 2 ** 12 - 1, 100) is None
+
+
+def _cost_in_a_worker(bits: int) -> int | None:
+    prover = StateSpaceProver(counter(bits), 1_000_000, None)
+    deadline = time.monotonic() + 60
+    while prover.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.02)
+    result = prover.poll()
+    prover.stop()
+    return None if result is None else result.cost
+
+
+def test_the_prover_works_inside_a_daemonic_pool_worker() -> None:
+    # multiprocessing forbids daemonic processes to have children; the prover forks directly.
+    context = multiprocessing.get_context("fork" if "fork" in
+                                          multiprocessing.get_all_start_methods() else "spawn")
+    with context.Pool(1) as pool:
+        assert pool.apply(_cost_in_a_worker, (15,)) == 2 ** 15 - 1
