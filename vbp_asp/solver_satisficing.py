@@ -11,7 +11,7 @@ optimization); when refuting a horizon takes longer than a time slice, larger
 horizons are tried alongside (:func:`_first_plan`). It then shortens that plan
 by greedy action elimination (:mod:`vbp_asp.elimination`) and minimizes cost
 at that horizon under the bound ``cost < current``, then at the next horizons,
-for at most ``improve_budget`` seconds, scaled down to twice the time the first
+for at most ``improve_budget`` seconds, scaled down to the time the first
 plan took (at least 0.1 s), or until two horizons in a row bring nothing.
 
 Measured against a forall-step encoding (any order of a step's actions valid,
@@ -46,8 +46,10 @@ STALE_HORIZONS = 2
 #: catalog (SSS): a floor of 0.1 s instead of 0.25 s gives the same 15 costs at a
 #: median of 0.54 s instead of 0.83 s in-process; on the 34 IPC regression
 #: instances (mode S) two plans get slightly dearer (elevators-1 56 vs 52,
-#: visitall-7 27 vs 26).
-IMPROVE_FACTOR = 2.0
+#: visitall-7 27 vs 26). A factor of 1 instead of 2 (small views settled by
+#: state-space search): the same 15 kitchen costs for SSS and OSO, OSO's median
+#: 0.54 -> 0.49 s in-process; IPC mode S: the same costs but miconic-31 (26 vs 25).
+IMPROVE_FACTOR = 1.0
 IMPROVE_MIN = 0.1
 #: Before any horizon, mode S searches the state space of small tasks up to this
 #: many states, fewer with many candidate actions (at most SMALL_TASK_WORK / actions):
