@@ -25,6 +25,7 @@ def plan(
     seed: int = 0,
     clingo_args: tuple[str, ...] = (),
     state_limit: int = 1_500_000,
+    pin_alternatives: bool = False,
     on_view: ViewCallback | None = None,
 ) -> PlanResult:
     """Plan ``task`` with the given views (None: one view with every predicate).
@@ -32,9 +33,12 @@ def plan(
     ``modes`` has one letter per view (``S`` fast, ``O`` proven minimal cost per
     view) or one letter for all views; ``timeout`` bounds the whole run in
     seconds; ``state_limit`` bounds mode O's exhaustive state-space search
-    (0: clingo's horizon proof only); ``on_view`` is called with each view's record as soon as that view
-    is solved, so an interactive caller sees the abstract plan first.
+    (0: clingo's horizon proof only); with ``pin_alternatives`` MODIFY pins
+    every minimal-cost plan of a view whose state space is small; ``on_view``
+    is called with each view's record as soon as that view is solved, so an
+    interactive caller sees the abstract plan first.
     """
     options = PlanOptions(modes=modes, timeout=timeout, max_horizon=max_horizon,
-                          seed=seed, clingo_args=tuple(clingo_args), state_limit=state_limit)
+                          seed=seed, clingo_args=tuple(clingo_args), state_limit=state_limit,
+                          pin_alternatives=pin_alternatives)
     return plan_task(task, views, options, on_view=on_view)
