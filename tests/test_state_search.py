@@ -9,8 +9,8 @@ import time
 from clingo import Function
 
 from vbp_asp.ground_task import GroundTask
-from vbp_asp.state_search import (SYNC_STATES, BackgroundSearch, SearchProblem, SearchStatus,
-                                  StateSpaceProver, astar, optimal_actions)
+from vbp_asp.state_prover import SYNC_STATES, BackgroundSearch, StateSpaceProver
+from vbp_asp.state_search import SearchProblem, SearchStatus, astar, optimal_actions
 
 
 def ground(actions: list[tuple[str, tuple[int, ...], tuple[int, ...], tuple[int, ...],

@@ -32,7 +32,8 @@ from vbp_asp.solver_common import (Clock, EventCallback, SolverEvent, SolverOpti
 from vbp_asp.solver_optimal import solve_optimal
 from vbp_asp.solver_satisficing import settled_small, solve_satisficing
 from vbp_asp.solver_session import HorizonSession, ground_action
-from vbp_asp.state_search import SearchProblem, StateSpaceProver, optimal_actions
+from vbp_asp.state_prover import StateSpaceProver
+from vbp_asp.state_search import SearchProblem, optimal_actions
 from vbp_asp.task import GroundAction, Literal, Pins, Task
 from vbp_asp.validate import validate_plan
 

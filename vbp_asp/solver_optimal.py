@@ -37,12 +37,12 @@ nothing shows that no plan of at most h steps is cheaper than the incumbent U.
    result says "minimal cost among plans of at most H steps".
 
 6. Next to all this, an exhaustive A* search of the ground task's state space
-   (:mod:`vbp_asp.state_search`; first in process up to ``SYNC_STATES``
+   (:mod:`vbp_asp.state_prover`; first in process up to ``SYNC_STATES``
    states, then in a child process up to ``o_state_limit``) computes the
-   minimal cost C* and the length L* of a plan of that cost. When it finishes
-   first, the running shot is interrupted; an incumbent of cost C* is proven
-   optimal, otherwise clingo is asked for a model of cost <= C* at horizon L*,
-   which exists. An exhausted state space without a goal state proves the task
+   minimal cost C* and a plan of that cost. When it finishes first, the
+   running shot is interrupted; an incumbent of cost C* is proven optimal,
+   otherwise clingo confirms the search's plan on the encoding (its steps as
+   assumptions at horizon L*, the plan's length, under the bound C*). An exhausted state space without a goal state proves the task
    unsolvable. This settles the small, long-plan tasks (pinned last views)
    whose refutation takes clingo minutes; on large ones the search runs out of
    states and clingo's proof is the only one.
@@ -54,7 +54,7 @@ When time (or ``o_proof_budget``) runs out the best plan is returned as
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 from clingo import Function
 
@@ -64,7 +64,8 @@ from vbp_asp.result import SolveOutcome, Status
 from vbp_asp.solver_common import Clock, Emit, SolverOptions, timed_out
 from vbp_asp.solver_satisficing import polished, solve_satisficing
 from vbp_asp.solver_session import HorizonSession, Model, ShotStatus
-from vbp_asp.state_search import SearchResult, SearchStatus, StateSpaceProver
+from vbp_asp.state_prover import StateSpaceProver
+from vbp_asp.state_search import SearchResult, SearchStatus
 from vbp_asp.task import Task
 
 #: Opens another Control on the same task with the encodings of a mode
@@ -108,7 +109,7 @@ def solve_optimal(task: Task, session: HorizonSession, ground: GroundTask, clock
 
 
 def _add_derived_facts(session: HorizonSession, ground: GroundTask,
-                       cuts: list[tuple[int, ...]]) -> None:
+                       cuts: Sequence[tuple[int, ...]]) -> None:
     """The facts a mode-O session needs once base is grounded: landmarks, and the
     switch to pairwise ordering constraints for small tasks."""
     session.add_facts(landmark_facts(ground, cuts))
