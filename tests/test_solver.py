@@ -138,15 +138,20 @@ def test_a_false_goal_on_a_static_predicate_is_unsolvable() -> None:
     assert "(broken a)" in outcome.reason and "static" in outcome.reason
 
 
-def test_no_plan_up_to_the_horizon_is_a_timeout_not_unsolvable() -> None:
-    # Each action makes one goal atom true and the other false: relaxed-reachable, no plan.
+def seesaw() -> Task:
+    """Each action makes one goal atom true and the other false: relaxed-reachable,
+    no plan; 3 reachable states."""
     domain = """
     (define (domain seesaw) (:requirements :strips)
       (:predicates (left) (right))
       (:action l :parameters () :precondition () :effect (and (left) (not (right))))
       (:action r :parameters () :precondition () :effect (and (right) (not (left)))))"""
     problem = "(define (problem p) (:domain seesaw) (:init) (:goal (and (left) (right))))"
-    task = parse_task(domain, problem)
+    return parse_task(domain, problem)
+
+
+def test_no_plan_up_to_the_horizon_is_a_timeout_not_unsolvable() -> None:
+    task = seesaw()
     for mode in "OS":  # without the state-space search, which proves it unsolvable (below)
         outcome = solve(task, mode, options=SolverOptions(max_horizon=5, o_state_limit=0))
         assert outcome.status is Status.TIMEOUT
@@ -154,15 +159,8 @@ def test_no_plan_up_to_the_horizon_is_a_timeout_not_unsolvable() -> None:
 
 
 def test_an_exhausted_state_space_proves_unsolvable() -> None:
-    # The seesaw again: mode O's state-space search visits all 3 reachable states.
-    domain = """
-    (define (domain seesaw) (:requirements :strips)
-      (:predicates (left) (right))
-      (:action l :parameters () :precondition () :effect (and (left) (not (right))))
-      (:action r :parameters () :precondition () :effect (and (right) (not (left)))))"""
-    problem = "(define (problem p) (:domain seesaw) (:init) (:goal (and (left) (right))))"
-    for mode in "OS":
-        outcome = solve(parse_task(domain, problem), mode, options=SolverOptions(max_horizon=5))
+    for mode in "OS":  # the state-space search visits all 3 reachable states
+        outcome = solve(seesaw(), mode, options=SolverOptions(max_horizon=5))
         assert outcome.status is Status.UNSOLVABLE
         assert outcome.reason == ("no reachable state satisfies the goal (exhaustive search of "
                                   "all 3 states of the ground task)")

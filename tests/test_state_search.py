@@ -98,7 +98,7 @@ def test_the_state_budget_is_kept_and_said() -> None:
 def test_negative_costs_are_not_searched() -> None:
     task = ground([("a", (), (), (0,), (), -1)], init=(), goal=(0,))
     assert not SearchProblem.of(task).searchable
-    assert StateSpaceProver(task, 1000, None).poll() is None
+    assert StateSpaceProver(SearchProblem.of(task), 1000, None).poll() is None
 
 
 def test_the_child_process_gives_the_in_process_result() -> None:
@@ -116,23 +116,23 @@ def test_the_child_process_gives_the_in_process_result() -> None:
 
 
 def test_the_prover_decides_small_tasks_in_process() -> None:
-    small = StateSpaceProver(ROADS, 1_000_000, None)
+    small = StateSpaceProver(SearchProblem.of(ROADS), 1_000_000, None)
     result = small.poll()  # no child: the answer is there at once
     assert result is not None and result.cost == 6
-    off = StateSpaceProver(ROADS, 0, None)
+    off = StateSpaceProver(SearchProblem.of(ROADS), 0, None)
     assert off.poll() is None
 
 
 def test_the_prover_hands_larger_tasks_to_a_child_and_stops_it() -> None:
     bits = 15  # 32 768 states: more than the in-process budget
     assert 2 ** bits > SYNC_STATES
-    prover = StateSpaceProver(counter(bits), 1_000_000, None)
+    prover = StateSpaceProver(SearchProblem.of(counter(bits)), 1_000_000, None)
     deadline = time.monotonic() + 60
     while prover.poll() is None and time.monotonic() < deadline:
         time.sleep(0.02)
     result = prover.poll()
     assert result is not None and result.cost == 2 ** bits - 1
-    stopped = StateSpaceProver(counter(20), 10_000_000, None)
+    stopped = StateSpaceProver(SearchProblem.of(counter(20)), 10_000_000, None)
     stopped.stop()  # a running child ends at once
     assert stopped.poll() is None
 
@@ -188,7 +188,7 @@ def test_optimal_actions_are_the_union_of_all_cheapest_plans() -> None:
 
 
 def _cost_in_a_worker(bits: int) -> int | None:
-    prover = StateSpaceProver(counter(bits), 1_000_000, None)
+    prover = StateSpaceProver(SearchProblem.of(counter(bits)), 1_000_000, None)
     deadline = time.monotonic() + 60
     while prover.poll() is None and time.monotonic() < deadline:
         time.sleep(0.02)

@@ -21,6 +21,7 @@ from pathlib import Path
 from vbp_asp.bench_model import FD_CONFIGS, VBP_CONFIGS, is_fd
 from vbp_asp.bench_runners import fd_version, find_fd_driver
 from vbp_asp.bench_suites import IPC_SETS, check_file, default_catalog, default_ipc_dir
+from vbp_asp.cli import whole_number
 from vbp_asp.errors import OptionError
 from vbp_asp.resources import encodings_dir
 
@@ -81,14 +82,7 @@ def _number(text: str) -> float:
     return value
 
 
-def _count(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got '{text}'") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got '{text}'")
-    return value
+_count = whole_number(1)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -165,10 +165,9 @@ def _solve_view(task: Task, view: View, mode: str, pins: Pins, options: PlanOpti
             return SolveOutcome(Status.UNSOLVABLE, reason=f"view 1: {proof.reason}")
     if mode != "O" or deadline is None:
         return solve(task, mode, pins=pins, options=_solver_options(options, _remaining(deadline)))
-    remaining = _remaining(deadline)
     outcome = solve(task, "O", pins=pins,
-                    options=_solver_options(options, None if remaining is None else remaining * 0.75))
-    if outcome.status is not Status.TIMEOUT or _remaining(deadline) <= _DEADLINE_SLACK:
+                    options=_solver_options(options, 0.75 * max(0.0, deadline - time.monotonic())))
+    if outcome.status is not Status.TIMEOUT or deadline - time.monotonic() <= _DEADLINE_SLACK:
         return outcome
     if outcome.reason.startswith("no plan up to"):
         return outcome  # O stopped at the horizon cap, not for time: S would stop there too

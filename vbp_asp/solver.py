@@ -72,8 +72,10 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
             known.append(mutex_facts(task, ground))
         return known[0]
 
+    problem = SearchProblem.of(ground)  # the state-space search's view of the task
+    settled = False  # mode S: the state-space search gave the plan (a minimal one)
     if letter == "O":
-        prover = StateSpaceProver(ground, options.o_state_limit, clock.deadline)
+        prover = StateSpaceProver(problem, options.o_state_limit, clock.deadline)
         if prover.poll() is None:
             session.add_facts(mutexes())
 
@@ -84,14 +86,17 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
     else:
         small = None
         if options.o_state_limit > 0:
-            small = settled_small(task, session, ground, clock, options.max_horizon, emit)
+            small = settled_small(task, session, ground, problem, clock, options.max_horizon,
+                                  emit)
+        settled = small is not None
         if small is None:
             session.add_facts(mutexes())
-        outcome = small or solve_satisficing(task, session, clock, options.max_horizon,
-                                             options.s_improve_budget, emit)
+            small = solve_satisficing(task, session, clock, options.max_horizon,
+                                      options.s_improve_budget, emit)
+        outcome = small
     outcome.stats = stats
-    if options.pin_alternatives and _cost_is_minimal(letter, outcome):
-        outcome.alternatives = _alternatives(ground, outcome)
+    if options.pin_alternatives and outcome.status.has_plan and (outcome.optimal or settled):
+        outcome.alternatives = _alternatives(ground, problem, outcome)
     return _checked(task, outcome)
 
 
@@ -99,18 +104,11 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
 ALTERNATIVE_STATES = 20_000
 
 
-def _cost_is_minimal(letter: str, outcome: SolveOutcome) -> bool:
-    """Proven in mode O; in mode S when the state-space search settled the task
-    (only :func:`settled_small` records searched states there)."""
-    if not outcome.status.has_plan or outcome.cost is None:
-        return False
-    return outcome.optimal or (letter == "S" and outcome.stats.searched_states > 0)
-
-
-def _alternatives(ground: GroundTask, outcome: SolveOutcome) -> tuple[GroundAction, ...]:
-    """The steps of every other minimal-cost plan that the plan does not have."""
+def _alternatives(ground: GroundTask, problem: SearchProblem,
+                  outcome: SolveOutcome) -> tuple[GroundAction, ...]:
+    """The steps of every other minimal-cost plan that the plan (of minimal
+    cost) does not have."""
     assert outcome.cost is not None
-    problem = SearchProblem.of(ground)
     if not problem.searchable:
         return ()
     found = optimal_actions(problem, outcome.cost, ALTERNATIVE_STATES)

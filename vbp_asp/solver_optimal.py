@@ -42,8 +42,8 @@ nothing shows that no plan of at most h steps is cheaper than the incumbent U.
    minimal cost C* and a plan of that cost. When it finishes first, the
    running shot is interrupted; an incumbent of cost C* is proven optimal,
    otherwise clingo confirms the search's plan on the encoding (its steps as
-   assumptions at horizon L*, the plan's length, under the bound C*). An exhausted state space without a goal state proves the task
-   unsolvable. This settles the small, long-plan tasks (pinned last views)
+   assumptions at horizon L*, the plan's length, under the bound C*). An
+   exhausted state space without a goal state proves the task unsolvable. This settles the small, long-plan tasks (pinned last views)
    whose refutation takes clingo minutes; on large ones the search runs out of
    states and clingo's proof is the only one.
 
@@ -65,7 +65,7 @@ from vbp_asp.solver_common import Clock, Emit, SolverOptions, timed_out
 from vbp_asp.solver_satisficing import polished, solve_satisficing
 from vbp_asp.solver_session import HorizonSession, Model, ShotStatus
 from vbp_asp.state_prover import StateSpaceProver
-from vbp_asp.state_search import SearchResult, SearchStatus
+from vbp_asp.state_search import SearchResult, SearchStatus, unsolvable_reason
 from vbp_asp.task import Task
 
 #: Opens another Control on the same task with the encodings of a mode
@@ -306,10 +306,7 @@ class _Search:
         assert result is not None
         self.session.stats.searched_states = result.states
         if result.status is SearchStatus.UNSOLVABLE:
-            return SolveOutcome(Status.UNSOLVABLE,
-                                reason=f"no reachable state satisfies the goal (exhaustive "
-                                       f"search of all {result.states} states of the ground "
-                                       f"task)")
+            return SolveOutcome(Status.UNSOLVABLE, reason=unsolvable_reason(result))
         assert result.cost is not None
         self.emit("state-search", len(result.plan), result.cost)
         self.lower = max(self.lower, result.cost)

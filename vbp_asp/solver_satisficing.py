@@ -30,7 +30,7 @@ from vbp_asp.ground_task import GroundTask
 from vbp_asp.result import SolveOutcome, Status
 from vbp_asp.solver_common import Clock, Emit, log, timed_out
 from vbp_asp.solver_session import HorizonSession, Model, ShotStatus
-from vbp_asp.state_search import SearchProblem, SearchStatus, astar, budget
+from vbp_asp.state_search import SearchProblem, SearchStatus, astar, budget, unsolvable_reason
 from vbp_asp.task import Task
 
 #: Seconds per horizon in the first round; growth per round; share of the i-th
@@ -58,8 +58,9 @@ SMALL_TASK_STATES = 5_000
 SMALL_TASK_WORK = 150_000
 
 
-def settled_small(task: Task, session: HorizonSession, ground: GroundTask, clock: Clock,
-                  max_horizon: int, emit: Emit) -> SolveOutcome | None:
+def settled_small(task: Task, session: HorizonSession, ground: GroundTask,
+                  problem: SearchProblem, clock: Clock, max_horizon: int,
+                  emit: Emit) -> SolveOutcome | None:
     """The outcome of a small task settled by state-space search, or None.
 
     A view 1 of a few actions or a pinned last view often has only hundreds of
@@ -71,15 +72,12 @@ def settled_small(task: Task, session: HorizonSession, ground: GroundTask, clock
     the cheapest there is, which also spares later views the dearer
     refinements a merely good plan can lock them into.
     """
-    problem = SearchProblem.of(ground)
     if not problem.searchable:
         return None
     found = astar(problem, budget(SMALL_TASK_STATES, SMALL_TASK_WORK, len(problem.actions)),
                   clock.deadline)
     if found.status is SearchStatus.UNSOLVABLE:
-        return SolveOutcome(Status.UNSOLVABLE, reason=(
-            f"no reachable state satisfies the goal (exhaustive search of all "
-            f"{found.states} states of the ground task)"))
+        return SolveOutcome(Status.UNSOLVABLE, reason=unsolvable_reason(found))
     if found.status is not SearchStatus.OPTIMAL or found.cost is None \
             or len(found.plan) > max_horizon:
         return None

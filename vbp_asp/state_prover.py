@@ -15,7 +15,6 @@ import os
 import pickle
 import signal
 
-from vbp_asp.ground_task import GroundTask
 from vbp_asp.state_search import SearchProblem, SearchResult, SearchStatus, astar, budget
 
 #: States searched in process before a child process takes over: small tasks
@@ -30,13 +29,13 @@ SYNC_WORK = 2_000_000
 class StateSpaceProver:
     """The search of one ground task: in process up to :data:`SYNC_STATES`
     states (fewer with many actions), then (if undecided) in a
-    :class:`BackgroundSearch` up to ``max_states``. :meth:`poll` gives only a decisive result (OPTIMAL or
-    UNSOLVABLE); a search that ran out of states or time stays silent."""
+    :class:`BackgroundSearch` up to ``max_states``. :meth:`poll` gives only a
+    decisive result (OPTIMAL or UNSOLVABLE); a search that ran out of states or
+    time stays silent."""
 
-    def __init__(self, ground: GroundTask, max_states: int, deadline: float | None) -> None:
+    def __init__(self, problem: SearchProblem, max_states: int, deadline: float | None) -> None:
         self._result: SearchResult | None = None
         self._background: BackgroundSearch | None = None
-        problem = SearchProblem.of(ground)
         if max_states <= 0 or not problem.searchable:
             return
         here = min(max_states, budget(SYNC_STATES, SYNC_WORK, len(problem.actions)))

@@ -90,6 +90,35 @@ class SearchProblem:
         """A* needs non-negative costs."""
         return all(action[4] >= 0 for action in self.actions)
 
+    def stepping(self) -> list[tuple[int, int, int, int, int]]:
+        """The actions as (pre, npre, add, keep, cost), keep = ~del: applicable iff
+        state & pre == pre and not state & npre; successor (state & keep) | add,
+        as in PDDL (an atom both added and deleted holds)."""
+        return [(pre, npre, add, ~delete, cost) for pre, npre, add, delete, cost in self.actions]
+
+    def goal_bound(self) -> Callable[[int], int | None]:
+        """The consistent lower bound on a state's cost to the goal,
+        c_min * ceil(open goal literals / k); None: no plan from that state."""
+        goal, ngoal = self.goal, self.ngoal
+        c_min = min((action[4] for action in self.actions), default=0)
+        k = max(((add & goal).bit_count() + (delete & ngoal).bit_count()
+                 for _, _, add, delete, _ in self.actions), default=0)
+
+        def bound(state: int) -> int | None:
+            open_literals = (goal & ~state).bit_count() + (ngoal & state).bit_count()
+            if open_literals == 0:
+                return 0
+            if k == 0:
+                return None
+            return c_min * -(-open_literals // k)
+        return bound
+
+
+def unsolvable_reason(result: SearchResult) -> str:
+    """The reason of an ``unsolvable`` outcome proven by an exhausted search."""
+    return (f"no reachable state satisfies the goal (exhaustive search of all "
+            f"{result.states} states of the ground task)")
+
 
 def _mask(fluents: tuple[int, ...]) -> int:
     mask = 0
@@ -104,21 +133,8 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
     :class:`StubbornSets` for the pruning (``prune``)."""
     started = time.monotonic()
     goal, ngoal = problem.goal, problem.ngoal
-    # Applicable iff state & pre == pre and not state & npre; successor
-    # (state & ~del) | add, as in PDDL (an atom both added and deleted holds).
-    actions = [(pre, npre, add, ~delete, cost) for pre, npre, add, delete, cost in problem.actions]
-    c_min = min((a[4] for a in actions), default=0)
-    k = max(((add & goal).bit_count() + (delete & ngoal).bit_count()
-             for _, _, add, delete, _ in problem.actions), default=0)
-
-    def bound(state: int) -> int | None:
-        """Consistent lower bound on the cost to the goal; None: no plan from here."""
-        open_literals = (goal & ~state).bit_count() + (ngoal & state).bit_count()
-        if open_literals == 0:
-            return 0
-        if k == 0:
-            return None
-        return c_min * -(-open_literals // k)
+    actions = problem.stepping()
+    bound = problem.goal_bound()
 
     def result(status: SearchStatus, cost: int | None = None,
                plan: tuple[int, ...] = ()) -> SearchResult:
@@ -186,17 +202,8 @@ def optimal_actions(problem: SearchProblem, cost: int, max_states: int) -> set[i
     edge reported is on a real plan of that cost.
     """
     goal, ngoal = problem.goal, problem.ngoal
-    actions = [(pre, npre, add, ~delete, c) for pre, npre, add, delete, c in problem.actions]
-    c_min = min((a[4] for a in actions), default=0)
-    k = max(((add & goal).bit_count() + (delete & ngoal).bit_count()
-             for _, _, add, delete, _ in problem.actions), default=0)
-
-    def bound(state: int) -> int:
-        open_literals = (goal & ~state).bit_count() + (ngoal & state).bit_count()
-        if open_literals == 0:
-            return 0
-        return cost + 1 if k == 0 else c_min * -(-open_literals // k)
-
+    actions = problem.stepping()
+    bound = problem.goal_bound()
     successors = _SuccessorIndex(actions)
     g = {problem.init: 0}
     edges: list[tuple[int, int, int, int]] = []  # (state, action, successor, action cost)
@@ -211,7 +218,8 @@ def optimal_actions(problem: SearchProblem, cost: int, max_states: int) -> set[i
             if state & pre == pre and not state & npre:
                 successor = (state & keep) | add
                 g_next = g_state + action_cost
-                if g_next + bound(successor) > cost:
+                h = bound(successor)
+                if h is None or g_next + h > cost:
                     continue
                 edges.append((state, index, successor, action_cost))
                 if g_next < g.get(successor, cost + 1):
