@@ -226,11 +226,16 @@ def test_events_stats_and_determinism() -> None:
     first = solve(task, "O", on_event=events.append)
     assert {e.kind for e in events} >= {"horizon", "plan"}
     assert [e.cost for e in events if e.kind == "plan"][-1] == 6
-    assert first.stats.horizon >= 3 and first.stats.shots >= 1
+    # The state-space search settles this small task: clingo grounds, solves nothing.
+    assert first.stats.horizon >= 3 and first.stats.shots == 0
+    assert first.stats.searched_states > 0
     assert first.stats.ground_rules > 0 and first.stats.ground_atoms > 0
     assert first.stats.ground_seconds > 0
     again = solve(task, "O")
     assert again.plan == first.plan
+    by_clingo = solve(task, "O", options=SolverOptions(o_state_limit=0))
+    assert by_clingo.cost == 6 and by_clingo.stats.shots >= 1
+    assert by_clingo.stats.searched_states == 0 and by_clingo.stats.ground_rules > 0
 
 
 def test_a_bad_mode_letter_is_an_option_error() -> None:

@@ -41,9 +41,10 @@ nothing shows that no plan of at most h steps is cheaper than the incumbent U.
    states, then in a child process up to ``o_state_limit``) computes the
    minimal cost C* and a plan of that cost. When it finishes first, the
    running shot is interrupted; an incumbent of cost C* is proven optimal,
-   otherwise clingo confirms the search's plan on the encoding (its steps as
-   assumptions at horizon L*, the plan's length, under the bound C*). An
-   exhausted state space without a goal state proves the task unsolvable. This settles the small, long-plan tasks (pinned last views)
+   otherwise the search's plan becomes the incumbent (it is a sequence of
+   the session's own candidate actions; every plan is validated on the task
+   at the end). An exhausted state space without a goal state proves the
+   task unsolvable. This settles the small, long-plan tasks (pinned last views)
    whose refutation takes clingo minutes; on large ones the search runs out of
    states and clingo's proof is the only one.
 
@@ -316,36 +317,24 @@ class _Search:
                 return None if self.best is None else self._bounded(
                     self.options.max_horizon, f"a plan of cost {result.cost} needs "
                                               f"{len(result.plan)} steps")
-            outcome = self._exact_shot(result)
-            if outcome is not None:
-                return outcome
+            self._take_search_plan(result)
         assert self.best is not None
         return SolveOutcome(Status.SOLVED_OPTIMALLY, self.best.plan, self.best.cost,
                             optimal=True, proof=_space_proof(result))
 
-    def _exact_shot(self, result: SearchResult) -> SolveOutcome | None:
-        """clingo's model for the search's plan of cost C* (no cheaper incumbent).
+    def _take_search_plan(self, result: SearchResult) -> None:
+        """Take the search's plan of cost C* (no cheaper incumbent) as the incumbent.
 
         Finding a plan at exactly the optimal horizon is what clingo is slowest
-        at (every step must be filled, under the bound), so clingo only confirms
-        the search's plan (:meth:`HorizonSession.confirm`). None when the model
-        is in hand (the caller proves it), an outcome otherwise.
+        at (every step must be filled, under the bound), so the search's plan is
+        taken as it is (:meth:`HorizonSession.plan_model`; the planner validates
+        it on the task).
         """
         assert result.cost is not None
         h = len(result.plan)
-        if self.ordered:  # the search's order need not be the canonical one
-            self.session.set_external(Function("order_on"), False)
         self.emit("horizon", h, result.cost)
-        shot = self.session.confirm([self.ground.actions[i] for i in result.plan], result.cost,
-                                    self.clock.deadline, self.clock.remaining())
-        if shot is None or shot.status is ShotStatus.INTERRUPTED:
-            return self._timed_out()
-        if shot.model is not None:
-            self._offer(shot.model, h)
-            return None
-        return SolveOutcome(Status.ERROR, reason=(
-            f"internal error: the state-space search found a plan of cost {result.cost} "
-            f"with {h} steps that the encoding rejects at horizon {h}"))
+        self._offer(self.session.plan_model([self.ground.actions[i] for i in result.plan]), h)
+        return None
 
     def _timed_out(self) -> SolveOutcome:
         """Time is up: the incumbent (if any) with the bound proven so far (every

@@ -1,8 +1,7 @@
 """Mode S: a good plan fast, no optimality claim.
 
 A small task (few hundred reachable states: a view 1, a pinned last view) is
-first settled by state-space search (:func:`settled_small`); clingo confirms
-the plan found. Otherwise:
+first settled by state-space search (:func:`settled_small`). Otherwise:
 
 The encoding is relaxed exists-step (``exists_step.lp``): the actions of a step
 run in a fixed order and may use each other's effects, so plans need few steps.
@@ -66,8 +65,8 @@ def settled_small(task: Task, session: HorizonSession, ground: GroundTask,
     A view 1 of a few actions or a pinned last view often has only hundreds of
     reachable states; :func:`vbp_asp.state_search.astar` then finds a
     minimal-cost plan (or proves that none exists) faster than the first
-    exists-step horizon is solved, and clingo confirms that plan on this
-    session's encoding (:meth:`HorizonSession.confirm`). Mode S claims no
+    exists-step horizon is solved (the plan is taken as it is,
+    :meth:`HorizonSession.plan_model`). Mode S claims no
     optimality even so (``optimal`` stays False), but the plan it returns is
     the cheapest there is, which also spares later views the dearer
     refinements a merely good plan can lock them into.
@@ -81,15 +80,10 @@ def settled_small(task: Task, session: HorizonSession, ground: GroundTask,
     if found.status is not SearchStatus.OPTIMAL or found.cost is None \
             or len(found.plan) > max_horizon:
         return None
-    shot = session.confirm([ground.actions[i] for i in found.plan], found.cost, clock.deadline,
-                           clock.remaining())
-    if shot is None or shot.model is None:
-        if shot is not None and shot.status is not ShotStatus.INTERRUPTED:
-            log.error("internal error: the encoding rejects the state-space search's plan")
-        return None
-    emit("plan", len(found.plan), shot.model.cost)
+    model = session.plan_model([ground.actions[i] for i in found.plan])
+    emit("plan", len(found.plan), model.cost)
     session.stats.searched_states = found.states
-    return SolveOutcome(Status.SOLVED, shot.model.plan, shot.model.cost, optimal=False,
+    return SolveOutcome(Status.SOLVED, model.plan, model.cost, optimal=False,
                         proof=f"cheapest plan of the state-space search ({found.states} "
                               f"states); mode S claims no optimality")
 

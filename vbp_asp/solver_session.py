@@ -212,18 +212,23 @@ class HorizonSession:
             return ShotResult(ShotStatus.OPTIMAL, model)
         return ShotResult(ShotStatus.SAT, model)
 
-    def confirm(self, plan: Sequence[clingo.Symbol], bound: int, deadline: float | None,
-                time_limit: float | None) -> ShotResult | None:
-        """A model for a known plan (candidate action symbols, one per step) at
-        horizon ``len(plan)`` and cost <= ``bound``: the plan goes in as
-        assumptions (``occurs(A,t)``), so clingo checks it on the encoding, cost
-        included, instead of searching. None: grounding ran past ``deadline``."""
-        if not self.extend_to(len(plan), deadline):
-            return None
-        assumptions = [(Function("occurs", [action, Number(t)]), True)
-                       for t, action in enumerate(plan, start=1)]
-        return self.solve(optimize=False, bound=bound, time_limit=time_limit,
-                          assumptions=assumptions)
+    def plan_model(self, plan: Sequence[clingo.Symbol]) -> Model:
+        """The model of a plan found outside clingo (candidate action symbols, one
+        per step), without solving: the state-space search's plans are sequences
+        of this session's own candidate actions, and the planner validates every
+        plan on the task anyway. (Confirming such a plan with clingo, as
+        assumptions at its horizon, cost 0.05-0.1 s of grounding per kitchen view
+        and could never fail.) The horizon it implies and the ground size of
+        ``base`` are recorded as if solved."""
+        if self._size_stats:
+            self._stats.horizon = max(self._stats.horizon, len(plan))
+            if not self._stats.ground_rules:
+                step = self._ctl.statistics.get("problem", {}).get("lpStep", {})
+                self._stats.ground_rules = int(step.get("rules", 0))
+                self._stats.ground_atoms = len(self._ctl.symbolic_atoms)
+        steps = tuple((ground_action(action),) for action in plan)
+        return Model(tuple(step[0] for step in steps), steps,
+                     sum(self._costs[action] for action in plan))
 
     def _record_size(self) -> None:
         if not self._size_stats:

@@ -23,8 +23,7 @@ without losing an optimal plan; they shrink kitchen 3+5's last view from
 
 The search contributes the minimal cost (a lower bound that is exact) and a
 plan of that cost; :mod:`vbp_asp.solver_optimal` proves clingo's incumbent
-with the former, or, when clingo has none that cheap, has clingo confirm the
-latter on the encoding (the plan as assumptions). It is bounded by a number of
+with the former, or, when clingo has none that cheap, takes the latter. It is bounded by a number of
 states, so its outcome does not depend on the machine's speed;
 :mod:`vbp_asp.state_prover` runs it in process and in a child process next to
 clingo. Mode S uses it on small tasks (:func:`vbp_asp.solver_satisficing.settled_small`).
