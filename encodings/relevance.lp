@@ -6,7 +6,8 @@
 % negatively relevant fluent. Dropping every irrelevant action from a plan leaves
 % a plan (states only gain fluents outside the negatively relevant ones) of no
 % higher cost, so only relevant actions are candidates.
-% Reads:  poss/1, add/2, del/2, pre/2, npre/2, goal/1, ngoal/1.
+% Reads:  poss/1, add/2, del/2, goal/1, ngoal/1, and pre/2, npre/2 (which the
+%         compiler derives for candidates only).
 % Writes: candidate(A) (the actions the step programs choose from),
 %         relpos(F), relneg(F).
 

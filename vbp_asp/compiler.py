@@ -19,10 +19,13 @@ instances at grounding time, so gringo grounds reachable actions only, e.g.::
 
     poss(act("stack",X,Y)) :- reach(f("holding",X)), reach(f("clear",Y)),
                               type("block",X), type("block",Y), X != Y.
-    pre(act("stack",X,Y),f("holding",X)) :- poss(act("stack",X,Y)).
+    pre(act("stack",X,Y),f("holding",X)) :- candidate(act("stack",X,Y)).
     add(act("stack",X,Y),f("on",X,Y)) :- poss(act("stack",X,Y)).
     del(act("stack",X,Y),f("clear",Y)) :- poss(act("stack",X,Y)).
-    cost(act("stack",X,Y),1) :- poss(act("stack",X,Y)).
+    cost(act("stack",X,Y),1) :- candidate(act("stack",X,Y)).
+
+(``candidate/1``, from ``relevance.lp``, marks the reachable instances that are
+also relevant; only they need preconditions and costs.)
 
 Static preconditions become ``static(..)`` / ``not static(..)``, positive fluent
 preconditions ``reach(..)``; negative fluent preconditions are ignored by the
@@ -245,10 +248,13 @@ def _schema_rules(task: Task, action: Action, fluents: frozenset[str],
             rules.append(_poss_rule(action, fluents, bound))
     act = _term("act", action.name, names, variables)
     head_body = f":- poss({act})."
+    # Preconditions and costs matter for candidates only (relevance reads the
+    # preconditions of candidates, the step programs choose among candidates):
+    # grounding them for the other reachable instances only costs reading time.
     for lit in action.preconditions:
         if lit.atom.predicate in fluents:
             kind = "pre" if lit.positive else "npre"
-            rules.append(f"{kind}({act},{_fluent(lit.atom, variables)}) {head_body}")
+            rules.append(f"{kind}({act},{_fluent(lit.atom, variables)}) :- candidate({act}).")
     for atom in action.add_effects:
         rules.append(f"add({act},{_fluent(atom, variables)}) {head_body}")
     for atom in action.del_effects:
@@ -284,16 +290,16 @@ def _poss_rule(action: Action, fluents: frozenset[str], variables: Mapping[str, 
 
 def _cost_rule(task: Task, action: Action, act: str, variables: Mapping[str, str]) -> str:
     if task.unit_cost:
-        return f"cost({act},1) :- poss({act})."
+        return f"cost({act},1) :- candidate({act})."
     constant = sum(term.constant for term in action.cost if term.function is None)
     functions = [term.function for term in action.cost if term.function is not None]
     if not functions:
-        return f"cost({act},{constant}) :- poss({act})."
+        return f"cost({act},{constant}) :- candidate({act})."
     # A missing function value counts 0 (as Task.ground_cost): a #sum does exactly that.
     elements = " ; ".join(f"V{i},{i} : fvalue({_fluent(f, variables)},V{i})"
                           for i, f in enumerate(functions))
     total = "S" if constant == 0 else f"S+{constant}"
-    return f"cost({act},{total}) :- poss({act}), S = #sum {{ {elements} }}."
+    return f"cost({act},{total}) :- candidate({act}), S = #sum {{ {elements} }}."
 
 
 # -- terms -----------------------------------------------------------------------
