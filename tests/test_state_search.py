@@ -23,7 +23,7 @@ def ground(actions: list[tuple[str, tuple[int, ...], tuple[int, ...], tuple[int,
         actions=tuple(Function(row[0]) for row in actions),
         pre=tuple(row[1] for row in actions), npre=tuple(row[2] for row in actions),
         add=tuple(row[3] for row in actions), delete=tuple(row[4] for row in actions),
-        cost=tuple(row[5] for row in actions), init=init, goal=goal, reachable=len(actions),
+        cost=tuple(row[5] for row in actions), init=init, goal=goal,
         ngoal=ngoal)
 
 

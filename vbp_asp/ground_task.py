@@ -42,7 +42,6 @@ class GroundTask:
     cost: tuple[int, ...]
     init: tuple[int, ...]
     goal: tuple[int, ...]
-    reachable: int  # relaxed-reachable action instances (before relevance)
     ngoal: tuple[int, ...] = ()  # fluents the goal requires to be false
 
     def relaxed(self) -> list[RelaxedAction]:
@@ -75,7 +74,6 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> GroundTask:
         act, value = sa.symbol.arguments
         if act in index:
             cost[index[act]] += value.number
-    reachable = sum(1 for _ in atoms.by_signature("poss", 1))
     # Order the candidates by relaxed layer: causal chains then mostly run forward.
     relaxed = [RelaxedAction(tuple(p), tuple(a), 1) for p, a in zip(tables["pre"], tables["add"])]
     levels = relaxed_levels(len(fluent_ids), init, relaxed)
@@ -89,7 +87,7 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> GroundTask:
         actions=tuple(candidates[i] for i in order), pre=pick(tables["pre"]),
         npre=pick(tables["npre"]), add=pick(tables["add"]), delete=pick(tables["del"]),
         cost=tuple(cost[i] for i in order), init=tuple(init), goal=tuple(goal),
-        reachable=reachable, ngoal=tuple(ngoal))
+        ngoal=tuple(ngoal))
 
 
 def order_facts(task: GroundTask) -> list[Symbol]:

@@ -165,13 +165,21 @@ def _embeds(small: _Candidate, big: _Candidate) -> bool:
 # -- verification ---------------------------------------------------------------
 
 
-def _init_ok(task: Task, candidate: _Candidate) -> bool:
-    patterns = dict(candidate)
-    seen: set[tuple[object, ...]] = set()
+def _init_args(task: Task) -> dict[str, list[tuple[str, ...]]]:
+    """The argument tuples of the initial atoms, per predicate."""
+    by_predicate: dict[str, list[tuple[str, ...]]] = {}
     for atom in task.init:
-        pattern = patterns.get(atom.predicate)
-        if pattern is not None:
-            theta = _theta(pattern, atom.args)
+        by_predicate.setdefault(atom.predicate, []).append(atom.args)
+    return by_predicate
+
+
+def _init_ok(init_args: dict[str, list[tuple[str, ...]]], candidate: _Candidate) -> bool:
+    """No two initial atoms of the candidate share a parameter instantiation."""
+    seen: set[tuple[object, ...]] = set()
+    for pred, pattern in candidate:
+        positions = _param_positions(pattern)
+        for args in init_args.get(pred, ()):
+            theta = tuple(args[i] for i in positions)
             if theta in seen:
                 return False
             seen.add(theta)
@@ -302,7 +310,8 @@ def _ok_under(
 
 
 def _verified(task: Task, candidate: _Candidate) -> bool:
-    return _init_ok(task, candidate) and all(_action_ok(task, candidate, a) for a in task.actions)
+    """Every action keeps the candidate's count at most one (init is checked already)."""
+    return all(_action_ok(task, candidate, a) for a in task.actions)
 
 
 # -- synthesis ------------------------------------------------------------------
@@ -362,15 +371,22 @@ def synthesize_invariants(task: Task, max_candidates: int = MAX_CANDIDATES) -> t
             queue.append(((pred, tuple(-1 if i == counted else next(params) for i in range(arity))),))
     seen: set[_Candidate] = set(queue)
     verified: list[_Candidate] = []
+    # Predicates of each verified candidate: a candidate can only embed into one
+    # that has all of its predicates (a cheap test before _embeds).
+    verified_preds: list[frozenset[str]] = []
     examined = 0
+    init_args = _init_args(task)
     while queue and examined < max_candidates:
         candidate = queue.popleft()
-        if any(_embeds(candidate, v) for v in verified) or not _init_ok(task, candidate):
+        preds = frozenset(pred for pred, _ in candidate)
+        if any(preds <= vp and _embeds(candidate, v) for v, vp in zip(verified, verified_preds)) \
+                or not _init_ok(init_args, candidate):
             continue
         examined += 1
         trivial = len(candidate) == 1 and -1 not in candidate[0][1]
         if not trivial and _verified(task, candidate):
             verified.append(candidate)
+            verified_preds.append(preds)
         batches, singles = _refinements(task, candidate)
         for new in reversed(batches):
             if new not in seen and len(new) <= MAX_PARTS:

@@ -113,7 +113,8 @@ class HorizonSession:
         true initially and deleted by no reachable action.
         """
         atoms = self._ctl.symbolic_atoms
-        deleted = {sa.symbol.arguments[1] for sa in atoms.by_signature("del", 2)}
+        deleted = ({sa.symbol.arguments[1] for sa in atoms.by_signature("del", 2)}
+                   if any(not literal.positive for literal in goal) else set())
         missing: list[Literal] = []
         for literal in goal:
             fluent = fluent_symbol(literal.atom)
