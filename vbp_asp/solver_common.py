@@ -26,7 +26,7 @@ class SolverOptions:
       arguments, so they override them (e.g. ``("--configuration=handy",)``).
     - ``s_improve_budget``: at most this many seconds mode S spends minimizing
       cost after its first plan (it spends about the time that first plan
-      took, at least 0.1 s).
+      took, at least 0.05 s).
     - ``o_incumbent_after``: seconds mode O searches its horizons before it asks
       the fast mode-S encoding for a first plan (an upper bound that prunes the
       rest of the search and is returned if the proof does not finish).

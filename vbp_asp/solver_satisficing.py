@@ -11,7 +11,7 @@ horizons are tried alongside (:func:`_first_plan`). It then shortens that plan
 by greedy action elimination (:mod:`vbp_asp.elimination`) and minimizes cost
 at that horizon under the bound ``cost < current``, then at the next horizons,
 for at most ``improve_budget`` seconds, scaled down to the time the first
-plan took (at least 0.1 s), or until two horizons in a row bring nothing.
+plan took (at least 0.05 s), or until two horizons in a row bring nothing.
 
 Measured against a forall-step encoding (any order of a step's actions valid,
 interference forbidden per fluent): on the kitchen views exists-step needs 2-4x
@@ -48,8 +48,11 @@ STALE_HORIZONS = 2
 #: visitall-7 27 vs 26). A factor of 1 instead of 2 (small views settled by
 #: state-space search): the same 15 kitchen costs for SSS and OSO, OSO's median
 #: 0.54 -> 0.49 s in-process; IPC mode S: the same costs but miconic-31 (26 vs 25).
+#: A floor of 0.05 s instead of 0.1 s (after the search-settled views and faster
+#: grounding): the same 15 kitchen costs for SSS and SSO, SSO's median 0.31 ->
+#: 0.27 s in-process; the same 34 IPC costs in mode S.
 IMPROVE_FACTOR = 1.0
-IMPROVE_MIN = 0.1
+IMPROVE_MIN = 0.05
 #: Before any horizon, mode S searches the state space of small tasks up to this
 #: many states, fewer with many candidate actions (at most SMALL_TASK_WORK / actions):
 #: a few hundredths of a second (:func:`settled_small`).
