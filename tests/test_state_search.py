@@ -9,6 +9,7 @@ import time
 from clingo import Function
 
 from vbp_asp.ground_task import GroundTask
+from vbp_asp.lmcut import lmcut
 from vbp_asp.state_prover import SYNC_STATES, BackgroundSearch, StateSpaceProver
 from vbp_asp.state_search import SearchProblem, SearchStatus, astar, optimal_actions
 
@@ -174,6 +175,47 @@ def test_stubborn_sets_keep_the_optimum_on_random_tasks() -> None:
         if pruned.status is SearchStatus.OPTIMAL:
             state, cost = replay(task, pruned.plan)
             assert set(goal) <= state and not set(ngoal) & state and cost == pruned.cost
+
+
+def with_landmarks(task: GroundTask) -> SearchProblem:
+    """The task's search problem with LM-cut's landmarks, as mode O builds it."""
+    bound = lmcut(len(task.fluents), task.init, task.goal, task.relaxed())
+    return SearchProblem.of(task).with_landmarks(bound.cuts, bound.costs)
+
+
+def test_landmarks_prune_where_the_goal_count_bound_is_useless() -> None:
+    task = switches(12)  # LM-cut: one cut {on_i, all} per switch, 12 in all = the optimum
+    guided = astar(with_landmarks(task), 10**6, prune=False)
+    blind = astar(SearchProblem.of(task), 10**6, prune=False)
+    assert guided.cost == blind.cost == 12
+    assert guided.states <= 12 * 13 and blind.states == 2 ** 12
+
+
+def test_landmarks_keep_the_optimum_on_random_tasks() -> None:
+    # Paths with different hit sets meet in one state; the bound must stay admissible.
+    rng = random.Random(11)
+    for _ in range(400):
+        fluents = rng.randint(2, 6)
+
+        def some() -> tuple[int, ...]:
+            return tuple(f for f in range(fluents) if rng.random() < 0.3)
+
+        rows = []
+        for i in range(rng.randint(1, 9)):
+            pre, add = some(), some() or (rng.randrange(fluents),)
+            npre = tuple(f for f in some() if f not in pre)
+            rows.append((f"a{i}", pre, npre, add, some(), rng.randint(0, 4)))
+        goal = some() or (rng.randrange(fluents),)
+        task = ground(rows, init=some(), goal=goal, fluents=fluents)
+        if lmcut(fluents, task.init, task.goal, task.relaxed()).value is None:
+            continue  # relaxed-unreachable: mode O never searches it
+        full = astar(SearchProblem.of(task), 10**5, prune=False)
+        for prune in (False, True):
+            guided = astar(with_landmarks(task), 10**5, prune=prune)
+            assert (guided.status, guided.cost) == (full.status, full.cost), rows
+            if guided.status is SearchStatus.OPTIMAL:
+                state, cost = replay(task, guided.plan)
+                assert set(goal) <= state and cost == guided.cost
 
 
 def test_optimal_actions_are_the_union_of_all_cheapest_plans() -> None:

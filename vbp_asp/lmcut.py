@@ -36,10 +36,14 @@ class RelaxedAction:
 
 @dataclass(frozen=True)
 class LmCut:
-    """``value``: the bound (None: goal relaxed-unreachable); ``cuts``: action indices."""
+    """``value``: the bound (None: goal relaxed-unreachable); ``cuts``: action
+    indices; ``costs``: each cut's share of the bound (they sum to ``value``, and
+    the shares of the cuts an action is in sum to at most its cost: a cost
+    partitioning, which the state-space search's landmark bound relies on)."""
 
     value: int | None
     cuts: tuple[tuple[int, ...], ...]
+    costs: tuple[int, ...] = ()
 
 
 def lmcut(fact_count: int, init: Sequence[int], goal: Sequence[int],
@@ -61,6 +65,7 @@ def lmcut(fact_count: int, init: Sequence[int], goal: Sequence[int],
             by_pre[fact].append(index)
     value = 0
     cuts: list[tuple[int, ...]] = []
+    shares: list[int] = []
     goal_action = len(actions)
     for _ in range(max_rounds):
         hmax, pcf = _hmax(facts, init_facts, pres, adds, costs, by_pre)
@@ -77,7 +82,8 @@ def lmcut(fact_count: int, init: Sequence[int], goal: Sequence[int],
         for a in cut:
             costs[a] -= least
         cuts.append(tuple(sorted(cut)))
-    return LmCut(value, tuple(cuts))
+        shares.append(least)
+    return LmCut(value, tuple(cuts), tuple(shares))
 
 
 def relaxed_levels(fact_count: int, init: Sequence[int],

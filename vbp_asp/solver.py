@@ -26,6 +26,7 @@ from clingo import Symbol
 from vbp_asp.compiler import CompiledTask, compile_task, encoding_files
 from vbp_asp.errors import OptionError
 from vbp_asp.ground_task import GroundTask, mutex_facts
+from vbp_asp.lmcut import lmcut
 from vbp_asp.result import SolveOutcome, SolveStats, Status
 from vbp_asp.solver_common import (Clock, EventCallback, SolverEvent, SolverOptions, emitter,
                                    log)
@@ -75,14 +76,20 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
     problem = SearchProblem.of(ground)  # the state-space search's view of the task
     settled = False  # mode S: the state-space search gave the plan (a minimal one)
     if letter == "O":
-        prover = StateSpaceProver(problem, options.o_state_limit, clock.deadline)
+        bound = lmcut(len(ground.fluents), ground.init, ground.goal, ground.relaxed())
+        if bound.value is None:
+            return SolveOutcome(Status.UNSOLVABLE, stats=stats,
+                                reason="the goal is unreachable even when deletes are "
+                                       "ignored (delete relaxation)")
+        prover = StateSpaceProver(problem.with_landmarks(bound.cuts, bound.costs),
+                                  options.o_state_limit, clock.deadline)
         if prover.poll() is None:
             session.add_facts(mutexes())
 
         def open_session(kind: str, extra: tuple[str, ...] = ()) -> tuple[HorizonSession, GroundTask]:
             return _side_session(compiled, mutexes(), kind, options, stats, extra)
-        outcome = solve_optimal(task, session, ground, clock, options, emit, open_session,
-                                prover)
+        outcome = solve_optimal(task, session, ground, bound, clock, options, emit,
+                                open_session, prover)
     else:
         small = None
         if options.o_state_limit > 0:

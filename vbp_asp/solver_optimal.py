@@ -38,7 +38,8 @@ nothing shows that no plan of at most h steps is cheaper than the incumbent U.
 
 6. Next to all this, an exhaustive A* search of the ground task's state space
    (:mod:`vbp_asp.state_prover`; first in process up to ``SYNC_STATES``
-   states, then in a child process up to ``o_state_limit``) computes the
+   states, then in a child process up to ``o_state_limit``), guided by the
+   same LM-cut landmarks (:class:`vbp_asp.state_search._LandmarkBound`), computes the
    minimal cost C* and a plan of that cost. When it finishes first, the
    running shot is interrupted; an incumbent of cost C* is proven optimal,
    otherwise the search's plan becomes the incumbent (it is a sequence of
@@ -60,7 +61,7 @@ from collections.abc import Callable, Sequence
 from clingo import Function
 
 from vbp_asp.ground_task import GroundTask, landmark_facts
-from vbp_asp.lmcut import lmcut
+from vbp_asp.lmcut import LmCut
 from vbp_asp.result import SolveOutcome, Status
 from vbp_asp.solver_common import Clock, Emit, SolverOptions, timed_out
 from vbp_asp.solver_satisficing import polished, solve_satisficing
@@ -83,17 +84,15 @@ ORDER_PAIRS_MAX = 64
 PORTFOLIO_ARGUMENTS = ("--configuration=frumpy",)
 
 
-def solve_optimal(task: Task, session: HorizonSession, ground: GroundTask, clock: Clock,
-                  options: SolverOptions, emit: Emit, open_session: OpenSession,
+def solve_optimal(task: Task, session: HorizonSession, ground: GroundTask, bound: LmCut,
+                  clock: Clock, options: SolverOptions, emit: Emit, open_session: OpenSession,
                   prover: StateSpaceProver) -> SolveOutcome:
     """Mode O on a session whose ``base`` is grounded (see the module docstring);
-    ``prover`` is the state-space search of the same ground task, started; it is
-    stopped on every way out."""
+    ``bound`` is LM-cut of its ground task (a finite value); ``prover`` is the
+    state-space search of the same ground task, started; it is stopped on every
+    way out."""
     try:
-        bound = lmcut(len(ground.fluents), ground.init, ground.goal, ground.relaxed())
-        if bound.value is None:
-            return SolveOutcome(Status.UNSOLVABLE, reason="the goal is unreachable even when "
-                                                         "deletes are ignored (delete relaxation)")
+        assert bound.value is not None
         _add_derived_facts(session, ground, bound.cuts)
 
         def open_member() -> HorizonSession:

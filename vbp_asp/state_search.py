@@ -12,19 +12,20 @@ a second.
 :func:`astar` runs A* over bit-set states of the ground task clingo grounded
 (the same candidate actions: after reachability, relevance and MODIFY's pins),
 with the bound ``c_min * ceil(open goal literals / k)``, where k is the most
-goal literals one action can make true. The bound is consistent (one action
-closes at most k open goal literals and costs at least c_min), so the first
-goal state taken from the queue is reached at minimal cost, also with
-zero-cost actions; an empty queue proves that no reachable state satisfies
-the goal. Negative action costs are not searched. Strong stubborn sets
+goal literals one action can make true, and, where the problem carries
+LM-cut's landmarks (mode O), the larger path-dependent landmark bound of
+:class:`_LandmarkBound`. Both are admissible and states reached more cheaply
+are reopened, so the first goal state taken from the queue is reached at
+minimal cost, also with zero-cost actions; an empty queue proves that no
+reachable state satisfies the goal. Negative action costs are not searched. Strong stubborn sets
 (:class:`StubbornSets`) prune the interleavings of independent actions
 without losing an optimal plan; they shrink kitchen 3+5's last view from
 1 020 000 states to 1 751.
 
 The search contributes the minimal cost (a lower bound that is exact) and a
 plan of that cost; :mod:`vbp_asp.solver_optimal` proves clingo's incumbent
-with the former, or, when clingo has none that cheap, takes the latter. It is bounded by a number of
-states, so its outcome does not depend on the machine's speed;
+with the former, or, when clingo has none that cheap, takes the latter. It is
+bounded by a number of states, so its outcome does not depend on the machine's speed;
 :mod:`vbp_asp.state_prover` runs it in process and in a child process next to
 clingo. Mode S uses it on small tasks (:func:`vbp_asp.solver_satisficing.settled_small`).
 """
@@ -33,8 +34,8 @@ from __future__ import annotations
 
 import heapq
 import time
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
 from enum import Enum
 
 from vbp_asp.ground_task import GroundTask
@@ -76,6 +77,9 @@ class SearchProblem:
     init: int
     goal: int
     ngoal: int
+    #: Disjunctive action landmarks of the initial state with their cost shares
+    #: (LM-cut's cuts, :meth:`with_landmarks`); empty: the goal-count bound only.
+    landmarks: tuple[tuple[tuple[int, ...], int], ...] = ()
 
     @staticmethod
     def of(ground: GroundTask) -> SearchProblem:
@@ -83,6 +87,13 @@ class SearchProblem:
             ground.pre, ground.npre, ground.add, ground.delete, ground.cost))
         return SearchProblem(actions, _mask(ground.init), _mask(ground.goal),
                              _mask(ground.ngoal))
+
+    def with_landmarks(self, cuts: Sequence[Sequence[int]],
+                       shares: Sequence[int]) -> SearchProblem:
+        """The same task with LM-cut's cuts (action indices) and their cost
+        shares, for :func:`astar`'s landmark bound."""
+        return replace(self, landmarks=tuple((tuple(cut), share)
+                                             for cut, share in zip(cuts, shares) if share > 0))
 
     @property
     def searchable(self) -> bool:
@@ -142,22 +153,26 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
     def plan_to(state: int) -> tuple[int, ...]:
         steps: list[int] = []
         while state != init:
-            _, state, action = best[state]
+            _, state, action, _ = best[state]
             steps.append(action)
         return tuple(reversed(steps))
 
     init = problem.init
-    # state -> (cost so far, predecessor on a cheapest known path, action from it)
-    best: dict[int, tuple[int, int, int]] = {init: (0, init, -1)}
+    landmarks = _LandmarkBound(problem.landmarks, len(actions))
+    hits = landmarks.hits
+    # state -> (cost so far, predecessor on a cheapest known path, action from it,
+    # the landmarks every path found to it has hit)
+    best: dict[int, tuple[int, int, int, int]] = {init: (0, init, -1, 0)}
     h0 = bound(init)
-    queue: list[tuple[int, int, int]] = [] if h0 is None else [(h0, 0, init)]
+    queue: list[tuple[int, int, int]] = [] if h0 is None else [
+        (max(h0, landmarks.left(0)), 0, init)]
     expansions = 0
     successors = _SuccessorIndex(actions)
     pruning = StubbornSets(problem, successors) if prune and problem.actions else None
     candidates: list[tuple[int, tuple[int, int, int, int, int]]] = []
     while queue:
         _, negative_cost, state = heapq.heappop(queue)
-        cost = best[state][0]
+        cost, _, _, hit = best[state]
         if -negative_cost > cost:
             continue  # a cheaper path to this state was queued later
         if goal & state == goal and not ngoal & state:
@@ -172,21 +187,69 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
             chosen = pruning.stubborn(state)
             if chosen is None:
                 pruning = None  # it did not pay: expand everything from now on
-            else:
-                candidates = [(i, actions[i]) for i in _members(chosen)]
+            else:  # T holds many inapplicable actions: filter the few indexed ones
+                candidates = [entry for entry in successors.candidates(state)
+                              if chosen >> entry[0] & 1]
         for index, (pre, npre, add, keep, action_cost) in (
                 successors.candidates(state) if pruning is None else candidates):
             if state & pre == pre and not state & npre:
                 successor = (state & keep) | add
                 successor_cost = cost + action_cost
+                successor_hit = hit | hits[index]
                 known = best.get(successor)
-                if known is None or successor_cost < known[0]:
-                    h = bound(successor)
-                    if h is None:
+                if known is not None:
+                    successor_hit &= known[3]
+                    if successor_cost >= known[0]:
+                        if successor_hit != known[3]:
+                            best[successor] = (*known[:3], successor_hit)
                         continue
-                    best[successor] = (successor_cost, state, index)
-                    heapq.heappush(queue, (successor_cost + h, -successor_cost, successor))
+                h = bound(successor)
+                if h is None:
+                    continue
+                best[successor] = (successor_cost, state, index, successor_hit)
+                heapq.heappush(queue, (successor_cost + max(h, landmarks.left(successor_hit)),
+                                       -successor_cost, successor))
     return result(SearchStatus.UNSOLVABLE)
+
+
+class _LandmarkBound:
+    """The path-dependent landmark bound of LM-A* (Karpas & Domshlak 2009).
+
+    Every plan contains an action of each landmark (a cut of LM-cut in the
+    initial state). A landmark that some path to a state s has not hit must be
+    hit after s, by every plan that continues from s; so the cost shares of
+    the landmarks outside the intersection of the hit sets of all paths found
+    to s bound the cost still to pay. The shares partition the action costs
+    (an action pays at most its cost over all cuts it is in), hence the bound
+    is admissible; it is not consistent (a hit set only shrinks as paths are
+    found), which A* absorbs by reopening states reached more cheaply. Where
+    LM-cut's value is close to the optimum this prunes hard: kitchen 0+2, view
+    2 (1308 candidate actions, LM-cut 12, optimum 13) is settled with 150 000
+    states, not in 1 500 000 with the goal-count bound alone.
+    """
+
+    def __init__(self, landmarks: Sequence[tuple[tuple[int, ...], int]], actions: int) -> None:
+        self.hits = [0] * actions  # action -> the landmarks it hits (bit set)
+        for number, (cut, _) in enumerate(landmarks):
+            for action in cut:
+                self.hits[action] |= 1 << number
+        self._all = (1 << len(landmarks)) - 1
+        self._shares = [share for _, share in landmarks]
+        same = set(self._shares)
+        self._uniform = same.pop() if len(same) == 1 else None
+        self._left: dict[int, int] = {}
+
+    def left(self, hit: int) -> int:
+        """The cost shares of the landmarks not in ``hit``."""
+        if not self._all:
+            return 0
+        if self._uniform is not None:
+            return self._uniform * (self._all & ~hit).bit_count()
+        found = self._left.get(hit)
+        if found is None:
+            found = sum(self._shares[number] for number in _members(self._all & ~hit))
+            self._left[hit] = found
+        return found
 
 
 def optimal_actions(problem: SearchProblem, cost: int, max_states: int) -> set[int] | None:
@@ -298,11 +361,16 @@ class StubbornSets:
 
     Computing T costs time; where it prunes little (most IPC tasks here: under
     5 %), :meth:`stubborn` gives up after a trial of :data:`TRIAL` states and
-    returns None, as Fast Downward's minimum pruning ratio does.
+    returns None, as Fast Downward's minimum pruning ratio does. In Python, T
+    costs far more per state than generating the successors it saves, so the
+    ratio required is higher than Fast Downward's 20 %: kitchen 1+2, view 2
+    (1308 candidate actions) prunes 32 % at 0.5 ms per T and is settled in
+    11.0 s with pruning, 3.7 s without; 2+5, view 2 prunes 78 % and needs it
+    (1.7 s; more than 1 500 000 states without).
     """
 
     TRIAL = 1000
-    MIN_RATIO = 0.2
+    MIN_RATIO = 0.5
 
     def __init__(self, problem: SearchProblem, successors: _SuccessorIndex) -> None:
         self._actions = problem.actions
