@@ -73,7 +73,7 @@ def _add_solver_options(cmd: argparse.ArgumentParser, default_modes: str) -> Non
                      help="largest horizon (steps) tried per view (default 200)")
     cmd.add_argument("--seed", type=int, default=0, help="clingo's random seed (default 0)")
     cmd.add_argument("--state-limit", type=_non_negative_int, default=1_500_000,
-                     help="states mode O's exhaustive search may visit, ~300 bytes each "
+                     help="states mode O's exhaustive search may visit, ~350 bytes each "
                           "(default 1500000; 0: clingo's horizon proof only)")
     cmd.add_argument("--pin-alternatives", action="store_true",
                      help="where a view's cost is minimal and its state space small, MODIFY "

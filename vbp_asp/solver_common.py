@@ -34,7 +34,7 @@ class SolverOptions:
       that plan optimal (None: until ``timeout``); when it runs out the best
       plan is returned as ``solved`` with the bound actually proven.
     - ``o_state_limit``: most states mode O's exhaustive state-space search
-      (:mod:`vbp_asp.state_prover`) may generate, about 300 bytes each, in a
+      (:mod:`vbp_asp.state_prover`) may generate, about 350 bytes each, in a
       child process (0: no state-space search at all, in mode S neither).
     - ``pin_alternatives``: when the cost found is minimal and the state space
       small, also report the actions of every other plan of that cost
