@@ -11,7 +11,8 @@ from clingo import Function
 from vbp_asp.ground_task import GroundTask
 from vbp_asp.lmcut import lmcut
 from vbp_asp.state_prover import SYNC_STATES, BackgroundSearch, StateSpaceProver
-from vbp_asp.state_search import SearchProblem, SearchStatus, astar, optimal_actions
+from vbp_asp.state_search import (SearchProblem, SearchResult, SearchStatus, astar,
+                                  optimal_actions)
 
 
 def ground(actions: list[tuple[str, tuple[int, ...], tuple[int, ...], tuple[int, ...],
@@ -153,28 +154,39 @@ def test_stubborn_sets_expand_independent_actions_in_one_order() -> None:
     assert pruned.states <= 2 * 13 and full.states == 2 ** 12
 
 
+def random_task(rng: random.Random, density: float, max_actions: int,
+                max_cost: int) -> GroundTask:
+    """A small random ground task: 2-6 fluents, negative preconditions and goals."""
+    fluents = rng.randint(2, 6)
+
+    def some() -> tuple[int, ...]:
+        return tuple(f for f in range(fluents) if rng.random() < density)
+
+    rows = []
+    for i in range(rng.randint(1, max_actions)):
+        pre, add = some(), some() or (rng.randrange(fluents),)
+        npre = tuple(f for f in some() if f not in pre)
+        rows.append((f"a{i}", pre, npre, add, some(), rng.randint(0, max_cost)))
+    goal = some() or (rng.randrange(fluents),)
+    ngoal = tuple(f for f in some() if f not in goal)
+    return ground(rows, init=some(), goal=goal, ngoal=ngoal, fluents=fluents)
+
+
+def solves(task: GroundTask, result: SearchResult) -> bool:
+    """``result``'s plan reaches the goal of ``task`` at the cost it says."""
+    state, cost = replay(task, result.plan)
+    return set(task.goal) <= state and not set(task.ngoal) & state and cost == result.cost
+
+
 def test_stubborn_sets_keep_the_optimum_on_random_tasks() -> None:
     rng = random.Random(7)
     for _ in range(400):
-        fluents = rng.randint(2, 6)
-
-        def some() -> tuple[int, ...]:
-            return tuple(f for f in range(fluents) if rng.random() < 0.25)
-
-        rows = []
-        for i in range(rng.randint(1, 8)):
-            pre, add = some(), some() or (rng.randrange(fluents),)
-            npre = tuple(f for f in some() if f not in pre)
-            rows.append((f"a{i}", pre, npre, add, some(), rng.randint(0, 3)))
-        goal = some() or (rng.randrange(fluents),)
-        ngoal = tuple(f for f in some() if f not in goal)
-        task = ground(rows, init=some(), goal=goal, ngoal=ngoal, fluents=fluents)
+        task = random_task(rng, density=0.25, max_actions=8, max_cost=3)
         problem = SearchProblem.of(task)
         pruned, full = astar(problem, 10**5), astar(problem, 10**5, prune=False)
-        assert (pruned.status, pruned.cost) == (full.status, full.cost), rows
+        assert (pruned.status, pruned.cost) == (full.status, full.cost), task
         if pruned.status is SearchStatus.OPTIMAL:
-            state, cost = replay(task, pruned.plan)
-            assert set(goal) <= state and not set(ngoal) & state and cost == pruned.cost
+            assert solves(task, pruned)
 
 
 def with_landmarks(task: GroundTask) -> SearchProblem:
@@ -195,27 +207,15 @@ def test_landmarks_keep_the_optimum_on_random_tasks() -> None:
     # Paths with different hit sets meet in one state; the bound must stay admissible.
     rng = random.Random(11)
     for _ in range(400):
-        fluents = rng.randint(2, 6)
-
-        def some() -> tuple[int, ...]:
-            return tuple(f for f in range(fluents) if rng.random() < 0.3)
-
-        rows = []
-        for i in range(rng.randint(1, 9)):
-            pre, add = some(), some() or (rng.randrange(fluents),)
-            npre = tuple(f for f in some() if f not in pre)
-            rows.append((f"a{i}", pre, npre, add, some(), rng.randint(0, 4)))
-        goal = some() or (rng.randrange(fluents),)
-        task = ground(rows, init=some(), goal=goal, fluents=fluents)
-        if lmcut(fluents, task.init, task.goal, task.relaxed()).value is None:
+        task = random_task(rng, density=0.3, max_actions=9, max_cost=4)
+        if lmcut(len(task.fluents), task.init, task.goal, task.relaxed()).value is None:
             continue  # relaxed-unreachable: mode O never searches it
         full = astar(SearchProblem.of(task), 10**5, prune=False)
         for prune in (False, True):
             guided = astar(with_landmarks(task), 10**5, prune=prune)
-            assert (guided.status, guided.cost) == (full.status, full.cost), rows
+            assert (guided.status, guided.cost) == (full.status, full.cost), task
             if guided.status is SearchStatus.OPTIMAL:
-                state, cost = replay(task, guided.plan)
-                assert set(goal) <= state and cost == guided.cost
+                assert solves(task, guided)
 
 
 def test_optimal_actions_are_the_union_of_all_cheapest_plans() -> None:
