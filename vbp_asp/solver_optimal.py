@@ -333,7 +333,6 @@ class _Search:
         h = len(result.plan)
         self.emit("horizon", h, result.cost)
         self._offer(self.session.plan_model([self.ground.actions[i] for i in result.plan]), h)
-        return None
 
     def _timed_out(self) -> SolveOutcome:
         """Time is up: the incumbent (if any) with the bound proven so far (every

@@ -217,10 +217,9 @@ class HorizonSession:
         """The model of a plan found outside clingo (candidate action symbols, one
         per step), without solving: the state-space search's plans are sequences
         of this session's own candidate actions, and the planner validates every
-        plan on the task anyway. (Confirming such a plan with clingo, as
-        assumptions at its horizon, cost 0.05-0.1 s of grounding per kitchen view
-        and could never fail.) The horizon it implies and the ground size of
-        ``base`` are recorded as if solved."""
+        plan on the task. (Having clingo confirm it at its horizon cost 0.05-0.1 s
+        of grounding per kitchen view.) The horizon it implies and the ground size
+        of ``base`` are recorded as if solved."""
         if self._size_stats:
             self._stats.horizon = max(self._stats.horizon, len(plan))
             if not self._stats.ground_rules:

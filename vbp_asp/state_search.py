@@ -17,17 +17,18 @@ LM-cut's landmarks (mode O), the larger path-dependent landmark bound of
 :class:`_LandmarkBound`. Both are admissible and states reached more cheaply
 are reopened, so the first goal state taken from the queue is reached at
 minimal cost, also with zero-cost actions; an empty queue proves that no
-reachable state satisfies the goal. Negative action costs are not searched. Strong stubborn sets
-(:class:`StubbornSets`) prune the interleavings of independent actions
-without losing an optimal plan; they shrink kitchen 3+5's last view from
-1 020 000 states to 1 751.
+reachable state satisfies the goal. Negative action costs are not searched.
+Strong stubborn sets (:class:`StubbornSets`) prune the interleavings of
+independent actions without losing an optimal plan; they shrink kitchen 3+5's
+last view from 1 020 000 states to 1 751.
 
 The search contributes the minimal cost (a lower bound that is exact) and a
 plan of that cost; :mod:`vbp_asp.solver_optimal` proves clingo's incumbent
 with the former, or, when clingo has none that cheap, takes the latter. It is
-bounded by a number of states, so its outcome does not depend on the machine's speed;
-:mod:`vbp_asp.state_prover` runs it in process and in a child process next to
-clingo. Mode S uses it on small tasks (:func:`vbp_asp.solver_satisficing.settled_small`).
+bounded by a number of states, so its outcome does not depend on the machine's
+speed; :mod:`vbp_asp.state_prover` runs it in process and in a child process
+next to clingo. Mode S uses it on small tasks
+(:func:`vbp_asp.solver_satisficing.settled_small`).
 """
 
 from __future__ import annotations
