@@ -39,7 +39,7 @@ nothing shows that no plan of at most h steps is cheaper than the incumbent U.
 6. Next to all this, an exhaustive A* search of the ground task's state space
    (:mod:`vbp_asp.state_prover`; first in process up to ``SYNC_STATES``
    states, then in a child process up to ``o_state_limit``), guided by the
-   same LM-cut landmarks (:class:`vbp_asp.state_search._LandmarkBound`), computes the
+   same LM-cut landmarks (:class:`vbp_asp.state_search.LandmarkBound`), computes the
    minimal cost C* and a plan of that cost. When it finishes first, the
    running shot is interrupted; an incumbent of cost C* is proven optimal,
    otherwise the search's plan becomes the incumbent (it is a sequence of

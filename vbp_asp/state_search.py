@@ -14,13 +14,13 @@ a second.
 with the bound ``c_min * ceil(open goal literals / k)``, where k is the most
 goal literals one action can make true, and, where the problem carries
 LM-cut's landmarks (mode O), the larger path-dependent landmark bound of
-:class:`_LandmarkBound`. Both are admissible and states reached more cheaply
+:class:`LandmarkBound`. Both are admissible and states reached more cheaply
 are reopened, so the first goal state taken from the queue is reached at
 minimal cost, also with zero-cost actions; an empty queue proves that no
 reachable state satisfies the goal. Negative action costs are not searched.
-Strong stubborn sets (:class:`StubbornSets`) prune the interleavings of
-independent actions without losing an optimal plan; they shrink kitchen 3+5's
-last view from 1 020 000 states to 1 751.
+Strong stubborn sets (:class:`vbp_asp.state_pruning.StubbornSets`) prune the
+interleavings of independent actions without losing an optimal plan; they
+shrink kitchen 3+5's last view from 1 020 000 states to 1 751.
 
 The search contributes the minimal cost (a lower bound that is exact) and a
 plan of that cost; :mod:`vbp_asp.solver_optimal` proves clingo's incumbent
@@ -40,9 +40,12 @@ from dataclasses import dataclass, replace
 from enum import Enum
 
 from vbp_asp.ground_task import GroundTask
+from vbp_asp.state_pruning import StubbornSets, SuccessorIndex, members
 
 #: How many expansions pass between two looks at the clock and the stop request.
 _CHECK_EVERY = 256
+
+
 def budget(states: int, work: int, actions: int) -> int:
     """``states``, or fewer where each state has many actions to test:
     at most ``work // actions``."""
@@ -141,7 +144,7 @@ def _mask(fluents: tuple[int, ...]) -> int:
 def astar(problem: SearchProblem, max_states: int, deadline: float | None = None,
           should_stop: Callable[[], bool] = lambda: False, prune: bool = True) -> SearchResult:
     """A* from the initial state; see the module docstring for the bound and
-    :class:`StubbornSets` for the pruning (``prune``)."""
+    :class:`vbp_asp.state_pruning.StubbornSets` for the pruning (``prune``)."""
     started = time.monotonic()
     goal, ngoal = problem.goal, problem.ngoal
     actions = problem.stepping()
@@ -159,7 +162,7 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
         return tuple(reversed(steps))
 
     init = problem.init
-    landmarks = _LandmarkBound(problem.landmarks, len(actions))
+    landmarks = LandmarkBound(problem.landmarks, len(actions))
     hits = landmarks.hits
     # state -> (cost so far, predecessor on a cheapest known path, action from it,
     # the landmarks every path found to it has hit)
@@ -168,7 +171,7 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
     queue: list[tuple[int, int, int]] = [] if h0 is None else [
         (max(h0, landmarks.left(0)), 0, init)]
     expansions = 0
-    successors = _SuccessorIndex(actions)
+    successors = SuccessorIndex(actions)
     pruning = StubbornSets(problem, successors) if prune and problem.actions else None
     candidates: list[tuple[int, tuple[int, int, int, int, int]]] = []
     while queue:
@@ -213,7 +216,7 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
     return result(SearchStatus.UNSOLVABLE)
 
 
-class _LandmarkBound:
+class LandmarkBound:
     """The path-dependent landmark bound of LM-A* (Karpas & Domshlak 2009).
 
     Every plan contains an action of each landmark (a cut of LM-cut in the
@@ -248,7 +251,7 @@ class _LandmarkBound:
             return self._uniform * (self._all & ~hit).bit_count()
         found = self._left.get(hit)
         if found is None:
-            found = sum(self._shares[number] for number in _members(self._all & ~hit))
+            found = sum(self._shares[number] for number in members(self._all & ~hit))
             self._left[hit] = found
         return found
 
@@ -267,7 +270,7 @@ def optimal_actions(problem: SearchProblem, cost: int, max_states: int) -> set[i
     goal, ngoal = problem.goal, problem.ngoal
     actions = problem.stepping()
     bound = problem.goal_bound()
-    successors = _SuccessorIndex(actions)
+    successors = SuccessorIndex(actions)
     g = {problem.init: 0}
     edges: list[tuple[int, int, int, int]] = []  # (state, action, successor, action cost)
     queue = [(0, problem.init)]
@@ -307,144 +310,3 @@ def optimal_actions(problem: SearchProblem, cost: int, max_states: int) -> set[i
                 heapq.heappush(queue, (h_before, before))
     return {index for state, index, successor, action_cost in edges
             if successor in to_goal and g[state] + action_cost + to_goal[successor] == cost}
-
-
-class _SuccessorIndex:
-    """The actions worth testing in a state: each action is filed under one of
-    its preconditions (the lowest fluent), so a state looks only at the actions
-    filed under its true fluents, plus those without preconditions. With
-    hundreds of candidate actions (an unpinned view) this is 5-20x fewer tests
-    than trying every action."""
-
-    def __init__(self, actions: list[tuple[int, int, int, int, int]]) -> None:
-        self._free: list[tuple[int, tuple[int, int, int, int, int]]] = []
-        self._filed: dict[int, list[tuple[int, tuple[int, int, int, int, int]]]] = {}
-        for index, action in enumerate(actions):
-            pre = action[0]
-            if pre:
-                key = (pre & -pre).bit_length() - 1
-                self._filed.setdefault(key, []).append((index, action))
-            else:
-                self._free.append((index, action))
-        self._keys = 0
-        for key in self._filed:
-            self._keys |= 1 << key
-
-    def candidates(self, state: int) -> list[tuple[int, tuple[int, int, int, int, int]]]:
-        found = list(self._free)
-        for key in _members(state & self._keys):
-            found += self._filed[key]
-        return found
-
-
-def _members(mask: int) -> list[int]:
-    """The indices of the set bits of ``mask``, lowest first."""
-    found = []
-    while mask:
-        low = mask & -mask
-        found.append(low.bit_length() - 1)
-        mask ^= low
-    return found
-
-
-class StubbornSets:
-    """Strong stubborn sets (Wehrle & Helmert 2014): partial-order pruning that
-    keeps an optimal plan reachable, so A* stays optimal.
-
-    In a state s that is not a goal, the set T starts with every action that
-    makes one open goal literal true; an inapplicable action of T brings the
-    achievers of one of its unsatisfied preconditions (a necessary enabling
-    set), an applicable one every action it interferes with (one disables or
-    conflicts with the other). Only the applicable actions of T are expanded.
-    Independent sub-tasks, whose interleavings make up most of a pinned view's
-    states, are then expanded in one order: kitchen 3+5's last view has
-    1 020 000 states without pruning, 1 751 with it.
-
-    Computing T costs time; where it prunes little (most IPC tasks here: under
-    5 %), :meth:`stubborn` gives up after a trial of :data:`TRIAL` states and
-    returns None, as Fast Downward's minimum pruning ratio does. In Python, T
-    costs far more per state than generating the successors it saves, so the
-    ratio required is higher than Fast Downward's 20 %: kitchen 1+2, view 2
-    (1308 candidate actions) prunes 32 % at 0.5 ms per T and is settled in
-    11.0 s with pruning, 3.7 s without; 2+5, view 2 prunes 78 % and needs it
-    (1.7 s; more than 1 500 000 states without).
-    """
-
-    TRIAL = 1000
-    MIN_RATIO = 0.5
-
-    def __init__(self, problem: SearchProblem, successors: _SuccessorIndex) -> None:
-        self._actions = problem.actions
-        self._successors = successors
-        self._goal, self._ngoal = problem.goal, problem.ngoal
-        width = max([problem.goal.bit_length(), problem.ngoal.bit_length(),
-                     problem.init.bit_length()]
-                    + [max(p.bit_length(), q.bit_length(), a.bit_length(), d.bit_length())
-                       for p, q, a, d, _ in problem.actions])
-        self._adders = [0] * width    # fluent -> actions adding it
-        self._deleters = [0] * width  # fluent -> actions deleting it
-        self._needers = [0] * width   # fluent -> actions with it as a precondition
-        self._forbidders = [0] * width  # fluent -> actions with it as a negative precondition
-        for index, (pre, npre, add, delete, _) in enumerate(problem.actions):
-            bit = 1 << index
-            for table, mask in ((self._adders, add), (self._deleters, delete),
-                                (self._needers, pre), (self._forbidders, npre)):
-                for fluent in _members(mask):
-                    table[fluent] |= bit
-        self._interference: dict[int, int] = {}
-        self._seen = self._kept = self._states = 0
-
-    def _interferes(self, index: int) -> int:
-        """Actions that disable ``index``, that it disables, or that conflict with it."""
-        found = self._interference.get(index)
-        if found is None:
-            pre, npre, add, delete, _ = self._actions[index]
-            found = 0
-            for fluent in _members(delete):  # it disables users, conflicts with adders
-                found |= self._needers[fluent] | self._adders[fluent]
-            for fluent in _members(add):
-                found |= self._forbidders[fluent] | self._deleters[fluent]
-            for fluent in _members(pre):  # others disable it
-                found |= self._deleters[fluent]
-            for fluent in _members(npre):
-                found |= self._adders[fluent]
-            found &= ~(1 << index)
-            self._interference[index] = found
-        return found
-
-    def stubborn(self, state: int) -> int | None:
-        """T for a non-goal ``state`` as a bit set of action indices, or None once
-        the trial showed that pruning does not pay."""
-        open_goal = self._goal & ~state
-        if open_goal:
-            chosen = self._adders[(open_goal & -open_goal).bit_length() - 1]
-        else:
-            true_ngoal = self._ngoal & state
-            chosen = self._deleters[(true_ngoal & -true_ngoal).bit_length() - 1]
-        todo = chosen
-        while todo:
-            low = todo & -todo
-            todo ^= low
-            index = low.bit_length() - 1
-            pre, npre, _, _, _ = self._actions[index]
-            missing = pre & ~state
-            if missing:
-                new = self._adders[(missing & -missing).bit_length() - 1]
-            elif npre & state:
-                blocking = npre & state
-                new = self._deleters[(blocking & -blocking).bit_length() - 1]
-            else:
-                new = self._interferes(index)
-            new &= ~chosen
-            chosen |= new
-            todo |= new
-        if self._states < self.TRIAL:
-            self._states += 1
-            applicable = [index for index, (p, q, _, _, _) in self._successors.candidates(state)
-                          if state & p == p and not state & q]
-            self._seen += len(applicable)
-            self._kept += sum(1 for index in applicable if chosen >> index & 1)
-            if self._states == self.TRIAL and self._seen and \
-                    self._kept > (1 - self.MIN_RATIO) * self._seen:
-                return None
-        return chosen
