@@ -42,7 +42,7 @@ class SolveStats:
     ground_seconds: float = 0.0
     solve_seconds: float = 0.0
     shots: int = 0
-    searched_states: int = 0  # states of mode O's state-space search (0: not finished)
+    searched_states: int = 0  # states of the state-space search that settled it (0: none did)
 
 
 @dataclass

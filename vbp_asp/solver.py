@@ -91,16 +91,15 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
         outcome = solve_optimal(task, session, ground, bound, clock, options, emit,
                                 open_session, prover)
     else:
-        small = None
-        if options.o_state_limit > 0:
-            small = settled_small(task, session, ground, problem, clock, options.max_horizon,
-                                  emit)
+        small = None if options.o_state_limit <= 0 else settled_small(
+            session, ground, problem, clock, options.max_horizon, emit)
         settled = small is not None
         if small is None:
             session.add_facts(mutexes())
-            small = solve_satisficing(task, session, clock, options.max_horizon,
-                                      options.s_improve_budget, emit)
-        outcome = small
+            outcome = solve_satisficing(task, session, clock, options.max_horizon,
+                                        options.s_improve_budget, emit)
+        else:
+            outcome = small
     outcome.stats = stats
     if options.pin_alternatives and outcome.status.has_plan and (outcome.optimal or settled):
         outcome.alternatives = _alternatives(ground, problem, outcome)

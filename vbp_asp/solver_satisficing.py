@@ -27,7 +27,7 @@ import time
 from vbp_asp.elimination import eliminate_actions
 from vbp_asp.ground_task import GroundTask
 from vbp_asp.result import SolveOutcome, Status
-from vbp_asp.solver_common import Clock, Emit, log, timed_out
+from vbp_asp.solver_common import Clock, Emit, timed_out
 from vbp_asp.solver_session import HorizonSession, Model, ShotStatus
 from vbp_asp.state_search import SearchProblem, SearchStatus, astar, budget, unsolvable_reason
 from vbp_asp.task import Task
@@ -60,9 +60,8 @@ SMALL_TASK_STATES = 5_000
 SMALL_TASK_WORK = 150_000
 
 
-def settled_small(task: Task, session: HorizonSession, ground: GroundTask,
-                  problem: SearchProblem, clock: Clock, max_horizon: int,
-                  emit: Emit) -> SolveOutcome | None:
+def settled_small(session: HorizonSession, ground: GroundTask, problem: SearchProblem,
+                  clock: Clock, max_horizon: int, emit: Emit) -> SolveOutcome | None:
     """The outcome of a small task settled by state-space search, or None.
 
     A view 1 of a few actions or a pinned last view often has only hundreds of

@@ -162,13 +162,11 @@ class HorizonSession:
     # -- solving ------------------------------------------------------------------
 
     def solve(self, *, optimize: bool, bound: int | None = None,
-              time_limit: float | None = None,
-              assumptions: Sequence[tuple[clingo.Symbol, bool]] = ()) -> ShotResult:
+              time_limit: float | None = None) -> ShotResult:
         """Solve at the current horizon.
 
         ``optimize``: minimize cost (else stop at the first model); ``bound``:
-        only models of cost <= bound; ``time_limit``: seconds, None = no limit;
-        ``assumptions``: atoms fixed true or false for this shot only.
+        only models of cost <= bound; ``time_limit``: seconds, None = no limit.
         """
         if time_limit is not None and time_limit <= 0:
             return ShotResult(ShotStatus.INTERRUPTED, None)
@@ -186,7 +184,7 @@ class HorizonSession:
 
         started = time.monotonic()
         deadline = None if time_limit is None else started + time_limit
-        with self._ctl.solve(assumptions=list(assumptions), on_model=on_model,
+        with self._ctl.solve(on_model=on_model,
                              async_=True) as handle:  # type: ignore[union-attr]
             # Wait in short slices: Python handles signals (Ctrl-C, SIGTERM) only
             # between calls, so one long wait would delay an interruption.
