@@ -79,6 +79,22 @@ def test_goal_3_view_1_heats_flavours_and_cools_the_water() -> None:
     assert view1.index("(transfer_mint mint_tea_bag water)") < view1.index("(use_fridge fridge water)")
 
 
+@pytest.mark.parametrize("modes", ["SSO", "OSO"])
+def test_goal_0_3_reuses_the_microwave_and_reaches_lama_firsts_cost(modes: str) -> None:
+    # View 1 ties (cost 4): the cola heated by the hair dryer or by the microwave that
+    # heats the water anyway; the one with fewer objects is refined. View 2 then heats
+    # both liquids in the glass (16), found by the object-restricted search.
+    cat = catalog()
+    task = cat.task_for(entry("0+3"))
+    result = plan_task(task, cat.views, PlanOptions(modes=modes, timeout=TIMEOUT))
+    assert result.status is Status.SOLVED
+    view1 = [str(step) for step in result.views[0].plan]
+    assert "(use_microwave microwave cola)" in view1 and result.views[0].cost == 4
+    assert not any("hair_dryer" in step for step in view1)
+    assert result.views[1].cost == 16
+    assert validate_plan(task, result.plan).cost == result.cost == 24  # SPEC §9: <= lama-first
+
+
 def test_goal_3_view_1_filters_table_III_actions() -> None:
     cat = catalog()
     view1 = filter_task(cat.task_for(entry("3")), cat.views.views[0].predicates)

@@ -207,8 +207,8 @@ def test_the_state_space_search_proves_zero_cost_tasks_too() -> None:
     assert outcome.cost == replay(task, outcome.plan) == 12
     assert outcome.status is Status.SOLVED_OPTIMALLY
     assert outcome.proof == ("optimal: cost 12 is the minimum found by an exhaustive A* search "
-                             "of the ground task's state space (15 states, consistent "
-                             "goal-count bound)")
+                             "of the ground task's state space (15 states, admissible "
+                             "bound: the larger of goal count and LM-cut's landmarks)")
     assert outcome.stats.searched_states == 15
 
 
@@ -224,16 +224,19 @@ def test_events_stats_and_determinism() -> None:
     task = parse_task(ROADS, ROADS_PROBLEM)
     events: list[SolverEvent] = []
     first = solve(task, "O", on_event=events.append)
-    assert {e.kind for e in events} >= {"horizon", "plan"}
+    # The state-space search settles this small task: clingo grounds, solves no horizon.
+    assert {e.kind for e in events} == {"state-search", "plan"}
     assert [e.cost for e in events if e.kind == "plan"][-1] == 6
-    # The state-space search settles this small task: clingo grounds, solves nothing.
     assert first.stats.horizon >= 3 and first.stats.shots == 0
     assert first.stats.searched_states > 0
     assert first.stats.ground_rules > 0 and first.stats.ground_atoms > 0
     assert first.stats.ground_seconds > 0
     again = solve(task, "O")
     assert again.plan == first.plan
-    by_clingo = solve(task, "O", options=SolverOptions(o_state_limit=0))
+    clingo_events: list[SolverEvent] = []
+    by_clingo = solve(task, "O", options=SolverOptions(o_state_limit=0),
+                      on_event=clingo_events.append)
+    assert {e.kind for e in clingo_events} >= {"horizon", "plan"}
     assert by_clingo.cost == 6 and by_clingo.stats.shots >= 1
     assert by_clingo.stats.searched_states == 0 and by_clingo.stats.ground_rules > 0
 

@@ -201,6 +201,8 @@ def test_landmarks_prune_where_the_goal_count_bound_is_useless() -> None:
     blind = astar(SearchProblem.of(task), 10**6, prune=False)
     assert guided.cost == blind.cost == 12
     assert guided.states <= 12 * 13 and blind.states == 2 ** 12
+    # The proof text of mode O names the bound that guided the search.
+    assert "landmarks" in guided.guidance and blind.guidance == "consistent goal-count bound"
 
 
 def test_landmarks_keep_the_optimum_on_random_tasks() -> None:

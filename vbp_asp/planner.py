@@ -124,7 +124,8 @@ def plan_task(
         # Alternatives only matter where a next view reads them.
         view_options = replace(options, pin_alternatives=options.pin_alternatives
                                and view.index < len(spec.views))
-        outcome = _solve_view(filtered.task, view, mode, pins, view_options, deadline)
+        outcome = _solve_view(filtered.task, view, mode, pins, view_options, deadline,
+                              refined_later=view.index < len(spec.views))
         record = ViewResult(
             index=view.index,
             mode=mode,
@@ -149,7 +150,7 @@ def plan_task(
 
 
 def _solve_view(task: Task, view: View, mode: str, pins: Pins, options: PlanOptions,
-                deadline: float | None) -> SolveOutcome:
+                deadline: float | None, refined_later: bool = False) -> SolveOutcome:
     """Solve one filtered view; view 1 first tries the cheap unsolvability proofs.
 
     Under a time limit an ``O`` view gets three quarters of the remaining time;
@@ -163,15 +164,17 @@ def _solve_view(task: Task, view: View, mode: str, pins: Pins, options: PlanOpti
         proof = analyse_goal(task)
         if proof is not None:
             return SolveOutcome(Status.UNSOLVABLE, reason=f"view 1: {proof.reason}")
+    def options_for(timeout: float | None) -> SolverOptions:
+        return replace(_solver_options(options, timeout), refined_later=refined_later)
     if mode != "O" or deadline is None:
-        return solve(task, mode, pins=pins, options=_solver_options(options, _remaining(deadline)))
+        return solve(task, mode, pins=pins, options=options_for(_remaining(deadline)))
     outcome = solve(task, "O", pins=pins,
-                    options=_solver_options(options, 0.75 * max(0.0, deadline - time.monotonic())))
+                    options=options_for(0.75 * max(0.0, deadline - time.monotonic())))
     if outcome.status is not Status.TIMEOUT or deadline - time.monotonic() <= _DEADLINE_SLACK:
         return outcome
     if outcome.reason.startswith("no plan up to"):
         return outcome  # O stopped at the horizon cap, not for time: S would stop there too
-    fallback = solve(task, "S", pins=pins, options=_solver_options(options, _remaining(deadline)))
+    fallback = solve(task, "S", pins=pins, options=options_for(_remaining(deadline)))
     if not fallback.status.has_plan:
         return outcome
     return replace(fallback, proof=(f"mode O found no plan in time ({outcome.reason}); "

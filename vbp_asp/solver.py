@@ -21,12 +21,15 @@ Example::
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from clingo import Symbol
 
 from vbp_asp.compiler import CompiledTask, compile_task, encoding_files
 from vbp_asp.errors import OptionError
 from vbp_asp.ground_task import GroundTask, mutex_facts
 from vbp_asp.lmcut import lmcut
+from vbp_asp.plan_choice import fewest_objects
 from vbp_asp.result import SolveOutcome, SolveStats, Status
 from vbp_asp.solver_common import (Clock, EventCallback, SolverEvent, SolverOptions, emitter,
                                    log)
@@ -97,13 +100,28 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
         if small is None:
             session.add_facts(mutexes())
             outcome = solve_satisficing(task, session, clock, options.max_horizon,
-                                        options.s_improve_budget, emit)
+                                        options.s_improve_budget, emit, (ground, problem))
         else:
             outcome = small
     outcome.stats = stats
+    if options.refined_later and outcome.status.has_plan and (outcome.optimal or settled):
+        outcome = _fewest_objects(session, ground, problem, outcome)
     if options.pin_alternatives and outcome.status.has_plan and (outcome.optimal or settled):
         outcome.alternatives = _alternatives(ground, problem, outcome)
     return _checked(task, outcome)
+
+
+def _fewest_objects(session: HorizonSession, ground: GroundTask, problem: SearchProblem,
+                    outcome: SolveOutcome) -> SolveOutcome:
+    """The outcome with the minimal-cost plan that mentions the fewest objects
+    (:func:`vbp_asp.plan_choice.fewest_objects`)."""
+    assert outcome.cost is not None
+    index = {ground_action(action): i for i, action in enumerate(ground.actions)}
+    chosen = fewest_objects(ground, problem, outcome.cost, [index[step] for step in outcome.plan])
+    if chosen is None:
+        return outcome
+    model = session.plan_model([ground.actions[i] for i in chosen])
+    return replace(outcome, plan=model.plan)
 
 
 #: States :func:`_alternatives` may look at (it keeps every edge: ~100 bytes each).

@@ -39,6 +39,9 @@ class SolverOptions:
     - ``pin_alternatives``: when the cost found is minimal and the state space
       small, also report the actions of every other plan of that cost
       (``SolveOutcome.alternatives``, :func:`vbp_asp.state_search.optimal_actions`).
+    - ``refined_later``: a later view refines the plan (MODIFY pins its steps):
+      where the cost found is minimal, return the plan of that cost that mentions
+      the fewest objects (:mod:`vbp_asp.plan_choice`).
     - ``zero_cost_slack``: with zero-cost actions (no step bound follows from the
       costs) mode O stops after this many consecutive horizons without a
       cheaper plan, unless the LM-cut bound proves the plan optimal first.
@@ -55,6 +58,7 @@ class SolverOptions:
     zero_cost_slack: int = 10
     o_state_limit: int = 1_500_000
     pin_alternatives: bool = False
+    refined_later: bool = False
 
 
 @dataclass(frozen=True)

@@ -330,9 +330,8 @@ class _Search:
         it on the task).
         """
         assert result.cost is not None
-        h = len(result.plan)
-        self.emit("horizon", h, result.cost)
-        self._offer(self.session.plan_model([self.ground.actions[i] for i in result.plan]), h)
+        self._offer(self.session.plan_model([self.ground.actions[i] for i in result.plan]),
+                    len(result.plan))
 
     def _timed_out(self) -> SolveOutcome:
         """Time is up: the incumbent (if any) with the bound proven so far (every
@@ -459,5 +458,4 @@ class _Search:
 
 def _space_proof(result: SearchResult) -> str:
     return (f"optimal: cost {result.cost} is the minimum found by an exhaustive A* search of "
-            f"the ground task's state space ({result.states} states, consistent goal-count "
-            f"bound)")
+            f"the ground task's state space ({result.states} states, {result.guidance})")

@@ -12,6 +12,10 @@ by greedy action elimination (:mod:`vbp_asp.elimination`) and minimizes cost
 at that horizon under the bound ``cost < current``, then at the next horizons,
 for at most ``improve_budget`` seconds, scaled down to the time the first
 plan took (at least 0.05 s), or until two horizons in a row bring nothing.
+Last, for at most as long again, weighted A* looks for a cheaper plan over the
+actions on the objects of the plan and the goal (:mod:`vbp_asp.relaxed_search`):
+cheaper plans that clingo's horizons reach too late (kitchen 0+3, view 2: 18 ->
+16).
 
 Measured against a forall-step encoding (any order of a step's actions valid,
 interference forbidden per fluent): on the kitchen views exists-step needs 2-4x
@@ -26,9 +30,10 @@ import time
 
 from vbp_asp.elimination import eliminate_actions
 from vbp_asp.ground_task import GroundTask
+from vbp_asp.relaxed_search import improve, restricted_actions
 from vbp_asp.result import SolveOutcome, Status
 from vbp_asp.solver_common import Clock, Emit, timed_out
-from vbp_asp.solver_session import HorizonSession, Model, ShotStatus
+from vbp_asp.solver_session import HorizonSession, Model, ShotStatus, ground_action
 from vbp_asp.state_search import SearchProblem, SearchStatus, astar, budget, unsolvable_reason
 from vbp_asp.task import Task
 
@@ -91,8 +96,12 @@ def settled_small(session: HorizonSession, ground: GroundTask, problem: SearchPr
 
 
 def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_horizon: int,
-                      improve_budget: float, emit: Emit) -> SolveOutcome:
-    """Mode S on a session whose ``base`` is grounded (see the module docstring)."""
+                      improve_budget: float, emit: Emit,
+                      searched: tuple[GroundTask, SearchProblem] | None = None) -> SolveOutcome:
+    """Mode S on a session whose ``base`` is grounded (see the module docstring);
+    with ``searched`` (the session's ground task and its search form) the plan
+    is finally improved on the object-restricted task
+    (:mod:`vbp_asp.relaxed_search`)."""
     started = time.monotonic()
     first = _first_plan(session, clock, max_horizon, emit)
     if isinstance(first, SolveOutcome):
@@ -129,7 +138,36 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
         if not session.extend_to(h + 1, stop):
             break
         h += 1
+    if searched is not None:
+        restricted = _restricted_improvement(task, *searched, best,
+                                             Clock(clock.limit(improve_budget)))
+        if restricted is not None:
+            best = restricted
+            emit("plan", h, best.cost)
+            proof = (f"first plan at horizon {first[0]}; improved by weighted A* on the "
+                     f"actions over the plan's and the goal's objects")
     return SolveOutcome(Status.SOLVED, best.plan, best.cost, optimal=False, proof=proof)
+
+
+#: Rounds of :func:`_restricted_improvement` (each on the objects of the last plan).
+RESTRICTED_ROUNDS = 3
+
+
+def _restricted_improvement(task: Task, ground: GroundTask, problem: SearchProblem,
+                            best: Model, clock: Clock) -> Model | None:
+    """A cheaper plan found on the actions over the objects of ``best`` and the
+    goal, repeated on the objects of each cheaper plan; None if none."""
+    improved = None
+    for _ in range(RESTRICTED_ROUNDS):
+        allowed = restricted_actions(ground, best.plan)
+        found = improve(problem, allowed, best.cost, clock.deadline)
+        if found is None:
+            break
+        cost, indices = found
+        best = polished(task, Model(tuple(ground_action(ground.actions[i]) for i in indices),
+                                    (), cost))
+        improved = best
+    return improved
 
 
 def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int,

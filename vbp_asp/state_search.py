@@ -64,13 +64,15 @@ class SearchStatus(str, Enum):
 @dataclass(frozen=True)
 class SearchResult:
     """``cost`` and ``plan`` (indices of ground actions): a minimal-cost plan
-    (OPTIMAL only); ``states``: how many distinct states were generated."""
+    (OPTIMAL only); ``states``: how many distinct states were generated;
+    ``guidance``: the lower bound that guided the search, in words."""
 
     status: SearchStatus
     cost: int | None = None
     plan: tuple[int, ...] = ()
     states: int = 0
     seconds: float = 0.0
+    guidance: str = ""
 
 
 @dataclass(frozen=True)
@@ -98,6 +100,13 @@ class SearchProblem:
         shares, for :func:`astar`'s landmark bound."""
         return replace(self, landmarks=tuple((tuple(cut), share)
                                              for cut, share in zip(cuts, shares) if share > 0))
+
+    @property
+    def guidance(self) -> str:
+        """The lower bound :func:`astar` uses on this problem, in words."""
+        if self.landmarks:
+            return "admissible bound: the larger of goal count and LM-cut's landmarks"
+        return "consistent goal-count bound"
 
     @property
     def searchable(self) -> bool:
@@ -152,7 +161,8 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
 
     def result(status: SearchStatus, cost: int | None = None,
                plan: tuple[int, ...] = ()) -> SearchResult:
-        return SearchResult(status, cost, plan, len(best), time.monotonic() - started)
+        return SearchResult(status, cost, plan, len(best), time.monotonic() - started,
+                            problem.guidance)
 
     def plan_to(state: int) -> tuple[int, ...]:
         steps: list[int] = []
