@@ -38,8 +38,8 @@ from vbp_asp.task import GroundAction
 WEIGHT = 2
 #: States whose h_FF is computed at most (~0.1-0.3 ms each with 200-350 actions).
 MAX_EVALUATIONS = 2_000
-#: How many pushes pass between two looks at the clock.
-_CHECK_EVERY = 64
+#: How many evaluations pass between two looks at the clock.
+_CHECK_EVERY = 16
 
 
 def restricted_actions(ground: GroundTask, plan: Iterable[GroundAction]) -> list[int]:
@@ -83,9 +83,6 @@ def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
             continue
         if goal & state == goal and not ngoal & state:
             return g, _path(best, init, state)
-        if pushed % _CHECK_EVERY == 0 and deadline is not None \
-                and time.monotonic() >= deadline:
-            return None
         estimate = estimates[state]
         assert estimate is not None
         needed = estimate[1]
@@ -100,7 +97,9 @@ def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
             if lower is None or g_next + lower >= bound:
                 continue
             if successor not in estimates:
-                if len(estimates) >= MAX_EVALUATIONS:
+                if len(estimates) >= MAX_EVALUATIONS or (
+                        len(estimates) % _CHECK_EVERY == 0 and deadline is not None
+                        and time.monotonic() >= deadline):
                     return None
                 estimates[successor] = heuristic(successor)
             estimate = estimates[successor]
