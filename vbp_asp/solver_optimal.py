@@ -67,7 +67,7 @@ from vbp_asp.solver_common import Clock, Emit, SolverOptions, timed_out
 from vbp_asp.solver_satisficing import polished, solve_satisficing
 from vbp_asp.solver_session import HorizonSession, Model, ShotStatus
 from vbp_asp.state_prover import StateSpaceProver
-from vbp_asp.state_search import SearchResult, SearchStatus, unsolvable_reason
+from vbp_asp.state_search import SearchProblem, SearchResult, SearchStatus, unsolvable_reason
 from vbp_asp.task import Task
 
 #: Opens another Control on the same task with the encodings of a mode
@@ -374,14 +374,17 @@ class _Search:
         return self.best is None and not self.probed and not self.clock.expired()
 
     def _run_probe(self, horizon: int) -> None:
-        """A first plan from mode S (exists-step, its own Control)."""
+        """A first plan from mode S (exists-step, its own Control), improved by
+        mode S's object-restricted search too: a cheaper incumbent is what mode O
+        returns when its proof does not finish (kitchen 0+3, view 2 of OOO: 18 -> 16)."""
         self.probed = True
         self.emit("probe", horizon, None)
-        self.side, _ = self.open_session("S")
+        self.side, side_ground = self.open_session("S")
         outcome = solve_satisficing(self.task, self.side, Clock(self.clock.remaining()),
                                     self.options.max_horizon,
                                     min(PROBE_IMPROVE_SECONDS, self.options.s_improve_budget),
-                                    lambda kind, h, cost: None)
+                                    lambda kind, h, cost: None,
+                                    (side_ground, SearchProblem.of(side_ground)))
         # Only now: an interrupted shot would send mode S's loop to the next horizon.
         self.side.stop_when = self._space_news
         if outcome.status.has_plan and outcome.cost is not None:
