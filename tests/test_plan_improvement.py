@@ -77,3 +77,11 @@ def test_the_restriction_keeps_actions_over_the_plans_and_the_goals_objects() ->
     plan = [GroundAction("drive", ("truck", "depot", "shop"))]
     # parcel and shop come from the goal; the van is in neither.
     assert restricted_actions(task, plan) == [0, 2]
+
+
+def test_improve_falsifies_open_negative_goals_although_the_relaxed_plan_is_empty() -> None:
+    # f0 holds initially and must not hold at the end; only "off" (no add effect) helps.
+    task = ground([("off", (), (), (), (0,), 1), ("noise", (), (), (1,), (), 1)],
+                  init=(0,), goal=(), ngoal=(0,), fluents=2)
+    problem = SearchProblem.of(task)
+    assert improve(problem, [0, 1], bound=5, deadline=None) == (1, (0,))

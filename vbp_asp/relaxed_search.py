@@ -59,7 +59,8 @@ def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
 
     Weighted A* on f = g + WEIGHT * h_FF. As in FF, a state's successors come
     from its helpful actions only (those adding a fluent its relaxed plan
-    needs), and a state whose g + h_FF reaches ``bound`` is dropped: the search
+    needs; every applicable action where the relaxed plan is empty but negative
+    goal literals are still open), and a state whose g + h_FF reaches ``bound`` is dropped: the search
     is a quick probe for a cheaper plan, not a proof that none exists. At most
     MAX_EVALUATIONS states are evaluated.
     """
@@ -85,9 +86,9 @@ def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
             return g, _path(best, init, state)
         estimate = estimates[state]
         assert estimate is not None
-        needed = estimate[1]
+        needed = estimate[1]  # 0: only negative goal literals are open; try every action
         for index, (pre, npre, add, keep, cost) in actions:
-            if state & pre != pre or state & npre or not add & needed:
+            if state & pre != pre or state & npre or (needed and not add & needed):
                 continue
             successor, g_next = (state & keep) | add, g + cost
             known = best.get(successor)

@@ -117,7 +117,10 @@ def _fewest_objects(session: HorizonSession, ground: GroundTask, problem: Search
     (:func:`vbp_asp.plan_choice.fewest_objects`)."""
     assert outcome.cost is not None
     index = {ground_action(action): i for i, action in enumerate(ground.actions)}
-    chosen = fewest_objects(ground, problem, outcome.cost, [index[step] for step in outcome.plan])
+    plan = [index.get(step) for step in outcome.plan]
+    if None in plan:
+        return outcome  # not a sequence of this session's candidates: nothing to compare
+    chosen = fewest_objects(ground, problem, outcome.cost, [i for i in plan if i is not None])
     if chosen is None:
         return outcome
     model = session.plan_model([ground.actions[i] for i in chosen])
