@@ -23,6 +23,7 @@ import heapq
 from collections.abc import Sequence
 
 from vbp_asp.ground_task import GroundTask
+from vbp_asp.solver_session import ground_action
 from vbp_asp.state_search import SearchProblem, optimal_actions
 
 #: Nodes (state, objects used) the choice may look at.
@@ -42,8 +43,8 @@ def fewest_objects(ground: GroundTask, problem: SearchProblem, cost: int,
     numbers: dict[str, int] = {}
     objects = [0] * len(ground.actions)
     for index in allowed | set(plan):
-        for argument in ground.actions[index].arguments[1:]:
-            objects[index] |= 1 << numbers.setdefault(str(argument), len(numbers))
+        for argument in ground_action(ground.actions[index]).args:
+            objects[index] |= 1 << numbers.setdefault(argument, len(numbers))
     current = 0
     for index in plan:
         current |= objects[index]

@@ -165,7 +165,7 @@ def _solve_view(task: Task, view: View, mode: str, pins: Pins, options: PlanOpti
         if proof is not None:
             return SolveOutcome(Status.UNSOLVABLE, reason=f"view 1: {proof.reason}")
     def options_for(timeout: float | None) -> SolverOptions:
-        return replace(_solver_options(options, timeout), refined_later=refined_later)
+        return _solver_options(options, timeout, refined_later)
     if mode != "O" or deadline is None:
         return solve(task, mode, pins=pins, options=options_for(_remaining(deadline)))
     outcome = solve(task, "O", pins=pins,
@@ -186,12 +186,14 @@ def _remaining(deadline: float | None) -> float | None:
     return None if deadline is None else max(0.0, deadline - time.monotonic())
 
 
-def _solver_options(options: PlanOptions, timeout: float | None) -> SolverOptions:
+def _solver_options(options: PlanOptions, timeout: float | None,
+                    refined_later: bool) -> SolverOptions:
     return SolverOptions(timeout=timeout, max_horizon=options.max_horizon, seed=options.seed,
                          clingo_args=options.clingo_args,
                          s_improve_budget=options.s_improve_budget,
                          o_state_limit=options.state_limit,
-                         pin_alternatives=options.pin_alternatives)
+                         pin_alternatives=options.pin_alternatives,
+                         refined_later=refined_later)
 
 
 def _no_plan(task: Task, view: View, view_count: int, outcome: SolveOutcome,

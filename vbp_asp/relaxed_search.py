@@ -27,9 +27,8 @@ import heapq
 import time
 from collections.abc import Iterable, Sequence
 
-from clingo import Symbol, SymbolType
-
 from vbp_asp.ground_task import GroundTask
+from vbp_asp.solver_session import ground_action
 from vbp_asp.state_pruning import members
 from vbp_asp.state_search import SearchProblem
 from vbp_asp.task import GroundAction
@@ -46,10 +45,10 @@ def restricted_actions(ground: GroundTask, plan: Iterable[GroundAction]) -> list
     """The candidate actions whose arguments all lie in the objects of ``plan``
     and of the goal's atoms."""
     objects = {arg for step in plan for arg in step.args}
-    for fluent in (*ground.goal, *ground.ngoal):
-        objects.update(_names(ground.fluents[fluent]))
+    for fluent in (*ground.goal, *ground.ngoal):  # f("predicate", "object", ...)
+        objects.update(argument.string for argument in ground.fluents[fluent].arguments[1:])
     return [index for index, action in enumerate(ground.actions)
-            if all(_name(arg) in objects for arg in action.arguments[1:])]
+            if all(arg in objects for arg in ground_action(action).args)]
 
 
 def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
@@ -66,8 +65,10 @@ def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
     """
     if not problem.searchable or not allowed:
         return None
-    stepping = problem.stepping()
-    actions = [(index, stepping[index]) for index in allowed]
+    actions = []  # (index, (pre, npre, add, keep, cost)) as in SearchProblem.stepping
+    for index in allowed:
+        pre, npre, add, delete, cost = problem.actions[index]
+        actions.append((index, (pre, npre, add, ~delete, cost)))
     heuristic = RelaxedPlanHeuristic(problem, allowed)
     admissible = problem.goal_bound()
     goal, ngoal = problem.goal, problem.ngoal
@@ -184,11 +185,3 @@ def _path(best: dict[int, tuple[int, int, int]], init: int, state: int) -> tuple
         steps.append(action)
     return tuple(reversed(steps))
 
-
-def _name(symbol: Symbol) -> str:
-    return symbol.string if symbol.type is SymbolType.String else str(symbol)
-
-
-def _names(fluent: Symbol) -> list[str]:
-    """The object names of a fluent ``f("predicate", "object", ...)``."""
-    return [_name(argument) for argument in fluent.arguments[1:]]
