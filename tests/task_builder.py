@@ -1,6 +1,6 @@
 """A tiny task builder for unit tests: atoms as "(p a ?x)", negations as "(not (p a))".
 
-Shared by the tests that build :class:`vbp_asp.task.Task` objects by hand
+Shared by the tests that build :class:`vbp_asp.task.model.Task` objects by hand
 (validator, reachability, invariants), independent of the PDDL parser.
 """
 
@@ -8,8 +8,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from vbp_asp.task import (
-    Action, Atom, Equality, GroundAction, Literal, Predicate, Task, TypedName,
+from vbp_asp.task.model import (
+    Action,
+    Atom,
+    Equality,
+    GroundAction,
+    Literal,
+    Predicate,
+    Task,
+    TypedName,
 )
 
 #: The shared IPC benchmarks beside the project (absent: tests using them skip).

@@ -11,18 +11,18 @@ from pathlib import Path
 
 import pytest
 
-from vbp_asp.bench import main as bench_main
-from vbp_asp.bench import plan_runs
-from vbp_asp.bench_checks import flags, kitchen_targets
-from vbp_asp.bench_meta import parse_options
-from vbp_asp.bench_model import Instance, RunRecord, parse_row, read_records, record_row
-from vbp_asp.bench_runners import RunSettings, find_fd_driver, run_config, view_profile
-from vbp_asp.bench_scale import grow_scene
-from vbp_asp.bench_stats import aggregate, cost_text, profile_text, time_text
-from vbp_asp.bench_suites import ipc_instances
+from vbp_asp.bench.checks import flags, kitchen_targets
+from vbp_asp.bench.meta import parse_options
+from vbp_asp.bench.model import Instance, RunRecord, parse_row, read_records, record_row
+from vbp_asp.bench.run import main as bench_main
+from vbp_asp.bench.run import plan_runs
+from vbp_asp.bench.runners import RunSettings, find_fd_driver, run_config, view_profile
+from vbp_asp.bench.scale import grow_scene
+from vbp_asp.bench.stats import aggregate, cost_text, profile_text, time_text
+from vbp_asp.bench.suites import ipc_instances
 from vbp_asp.errors import OptionError
-from vbp_asp.loader import load_task, parse_task
-from vbp_asp.task import Atom
+from vbp_asp.pddl.loader import load_task, parse_task
+from vbp_asp.task.model import Atom
 
 ROOT = Path(__file__).resolve().parent.parent
 CATALOG = ROOT / "domains" / "kitchen" / "catalog.yaml"

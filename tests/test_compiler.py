@@ -14,11 +14,17 @@ import sys
 import pytest
 from clingo import Function, Number, String
 
-from vbp_asp.compiler import (compile_program_text, compile_task, derived_facts,
-                              encoding_files, fluent_symbol, ground_base)
-from vbp_asp.loader import parse_task
-from vbp_asp.solver import SolverOptions, solve
-from vbp_asp.task import Atom
+from vbp_asp.asp.compiler import (
+    compile_program_text,
+    compile_task,
+    derived_facts,
+    ground_base,
+)
+from vbp_asp.asp.encodings import encoding_files
+from vbp_asp.asp.symbols import fluent_symbol
+from vbp_asp.pddl.loader import parse_task
+from vbp_asp.solver.solve import SolverOptions, solve
+from vbp_asp.task.model import Atom
 
 BLOCKS = """
 (define (domain blocks) (:requirements :strips :typing :equality)

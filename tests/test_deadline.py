@@ -1,4 +1,4 @@
-"""``--timeout`` and signals hold while clingo grounds (:mod:`vbp_asp.deadline`).
+"""``--timeout`` and signals hold while clingo grounds (:mod:`vbp_asp.cli.deadline`).
 
 The task below has one schema with four parameters over 30 objects and static
 preconditions that hold everywhere: 810 000 reachable instances, whose
@@ -20,8 +20,8 @@ from pathlib import Path
 
 import pytest
 
-from vbp_asp import exitcodes
-from vbp_asp.deadline import hard_deadline
+from vbp_asp.cli.deadline import hard_deadline
+from vbp_asp.cli import exitcodes
 
 ROOT = Path(__file__).resolve().parents[1]
 OBJECTS = 30

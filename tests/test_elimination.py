@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from vbp_asp.elimination import eliminate_actions
-from vbp_asp.loader import parse_task
-from vbp_asp.task import GroundAction
+from vbp_asp.pddl.loader import parse_task
+from vbp_asp.task.elimination import eliminate_actions
+from vbp_asp.task.model import GroundAction
 
 DOMAIN = """
 (define (domain lights) (:requirements :strips)

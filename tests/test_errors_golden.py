@@ -15,8 +15,8 @@ from pathlib import Path
 
 import pytest
 
-from vbp_asp import exitcodes
-from vbp_asp.cli import main
+from vbp_asp.cli import exitcodes
+from vbp_asp.cli.main import main
 
 DOMAIN = """\
 (define (domain lamp)

@@ -4,9 +4,16 @@ from __future__ import annotations
 
 import pytest
 
-from vbp_asp.filter import filter_task
-from vbp_asp.loader import parse_task
-from vbp_asp.task import Atom, CostTerm, Equality, GroundAction, Literal, TypedName
+from vbp_asp.pddl.loader import parse_task
+from vbp_asp.task.model import (
+    Atom,
+    CostTerm,
+    Equality,
+    GroundAction,
+    Literal,
+    TypedName,
+)
+from vbp_asp.vbp.filter import filter_task
 
 DOMAIN = """
 (define (domain mini)

@@ -17,8 +17,8 @@ from pathlib import Path
 
 import pytest
 
-from vbp_asp import exitcodes
-from vbp_asp.cli import main
+from vbp_asp.cli import exitcodes
+from vbp_asp.cli.main import main
 
 ROOT = Path(__file__).resolve().parents[1]
 KITCHEN = ROOT / "domains" / "kitchen"

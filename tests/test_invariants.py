@@ -10,14 +10,28 @@ from collections import deque
 
 import pytest
 
-from tests.task_builder import atom, lit, typed, schema, make_task, step, steps, BENCHMARKS
-
-from vbp_asp import invariants as inv_module
-from vbp_asp.invariants import Invariant, analyse_goal, synthesize_invariants
-from vbp_asp.task import (
-    Action, Atom, CostTerm, Equality, GroundAction, Literal, Predicate, Task, TypedName,
+from tests.task_builder import (
+    BENCHMARKS,
+    atom,
+    lit,
+    make_task,
+    schema,
+    steps,
 )
-from vbp_asp.validate import validate_plan
+from vbp_asp.task.invariants import Invariant, synthesize_invariants
+from vbp_asp.task.model import (
+    Action,
+    Atom,
+    Equality,
+    GroundAction,
+    Literal,
+    Predicate,
+    Task,
+    TypedName,
+)
+from vbp_asp.task import invariants as inv_module
+from vbp_asp.task.proofs import analyse_goal
+from vbp_asp.task.validate import validate_plan
 
 
 def names(task: Task) -> list[str]:
@@ -367,7 +381,7 @@ def benchmark_tasks():
         os.path.join(os.path.dirname(__file__), "..", "vbp_asp", "loader.py")
     ):
         pytest.skip("benchmarks or PDDL loader not available")
-    from vbp_asp.loader import load_task
+    from vbp_asp.pddl.loader import load_task
 
     for domain in sorted(os.listdir(BENCHMARKS)):
         folder = os.path.join(BENCHMARKS, domain)
@@ -378,8 +392,8 @@ def benchmark_tasks():
 
 
 def test_benchmark_goals_are_not_refuted_and_invariants_survive_random_walks() -> None:
-    from vbp_asp.reachability import relaxed_reachable
-    from vbp_asp.validate import validate_plan
+    from vbp_asp.task.reachability import relaxed_reachable
+    from vbp_asp.task.validate import validate_plan
 
     rng = random.Random(5)
     for task in benchmark_tasks():

@@ -14,13 +14,13 @@ from pathlib import Path
 
 import pytest
 
-from vbp_asp.catalog import Catalog, load_catalog
-from vbp_asp.filter import filter_task
-from vbp_asp.loader import load_task
+from vbp_asp.pddl.loader import load_task
 from vbp_asp.pddl.writer import problem_to_pddl
-from vbp_asp.planner import PlanOptions, plan_task
-from vbp_asp.result import Status
-from vbp_asp.validate import validate_plan
+from vbp_asp.solver.outcome import Status
+from vbp_asp.task.validate import validate_plan
+from vbp_asp.vbp.catalog import Catalog, load_catalog
+from vbp_asp.vbp.filter import filter_task
+from vbp_asp.vbp.planner import PlanOptions, plan_task
 
 ROOT = Path(__file__).resolve().parents[1]
 CATALOG = ROOT / "domains" / "kitchen" / "catalog.yaml"

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from vbp_asp.lmcut import RelaxedAction, lmcut, relaxed_levels
+from vbp_asp.search.lmcut import RelaxedAction, lmcut, relaxed_levels
 
 
 def test_a_chain_needs_every_action() -> None:

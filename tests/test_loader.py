@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 
 from vbp_asp.errors import InputFileError, PddlSemanticError, PddlSyntaxError
-from vbp_asp.loader import load_task, parse_goal, parse_task, replace_goal
-from vbp_asp.task import Atom, Literal
+from vbp_asp.pddl.loader import load_task, parse_goal, parse_task, replace_goal
+from vbp_asp.task.model import Atom, Literal
 
 DOMAIN = """(define (domain kitchen-mini) (:requirements :strips :typing :negative-preconditions)
   (:types liquid container)

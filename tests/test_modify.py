@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from vbp_asp.filter import filter_task
-from vbp_asp.loader import parse_task
-from vbp_asp.modify import (
+from vbp_asp.pddl.loader import parse_task
+from vbp_asp.task.model import GroundAction, Task
+from vbp_asp.vbp.filter import filter_task
+from vbp_asp.vbp.modify import (
     ActionOffer,
     count_pinned,
     initial_offer,
@@ -14,8 +15,7 @@ from vbp_asp.modify import (
     pins_for_view,
     restrict_task,
 )
-from vbp_asp.task import GroundAction, Task
-from vbp_asp.views import ViewSpec, parse_views
+from vbp_asp.vbp.views import ViewSpec, parse_views
 
 # The three actions of the paper's Table III, plus a fridge (view-1 plans need
 # it), a device-only action (removed whole until view 3) and a zero-parameter one.

@@ -16,9 +16,9 @@ from vbp_asp.errors import (
     UnsupportedFeatureError,
     VbpError,
 )
-from vbp_asp.loader import load_task, parse_task
 from vbp_asp.pddl import parse_domain, tokenize
-from vbp_asp.task import Atom, CostTerm, Equality, Literal, TypedName
+from vbp_asp.pddl.loader import load_task, parse_task
+from vbp_asp.task.model import Atom, CostTerm, Equality, Literal, TypedName
 
 BENCHMARKS = Path(__file__).resolve().parents[2] / "shared" / "benchmarks"
 needs_benchmarks = pytest.mark.skipif(not BENCHMARKS.is_dir(), reason="no shared benchmarks")

@@ -1,6 +1,6 @@
 """Choosing and improving plans beyond one clingo horizon: the fewest-objects
-choice among a view's minimal-cost plans (vbp_asp.plan_choice) and mode S's
-object-restricted weighted A* (vbp_asp.relaxed_search)."""
+choice among a view's minimal-cost plans (vbp_asp.search.fewest_objects) and mode S's
+object-restricted weighted A* (vbp_asp.search.improve)."""
 
 from __future__ import annotations
 
@@ -9,12 +9,12 @@ from clingo import Function, String
 
 from tests.test_solver import replay
 from tests.test_state_search import ROADS, ground
-from vbp_asp.ground_task import GroundTask
-from vbp_asp.loader import parse_task
-from vbp_asp.relaxed_search import RelaxedPlanHeuristic, improve, restricted_actions
-from vbp_asp.solver import SolverOptions, solve
-from vbp_asp.state_search import SearchProblem
-from vbp_asp.task import GroundAction
+from vbp_asp.pddl.loader import parse_task
+from vbp_asp.search.improve import RelaxedPlanHeuristic, improve, restricted_actions
+from vbp_asp.search.problem import SearchProblem
+from vbp_asp.solver.solve import SolverOptions, solve
+from vbp_asp.task.ground import GroundTask
+from vbp_asp.task.model import GroundAction
 
 HEAT = """
 (define (domain heat) (:requirements :strips :typing)

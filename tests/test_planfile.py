@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from vbp_asp.errors import PddlSyntaxError
-from vbp_asp.planfile import format_plan, parse_plan
-from vbp_asp.task import GroundAction
+from vbp_asp.pddl.planfile import format_plan, parse_plan
+from vbp_asp.task.model import GroundAction
 
 PLAN = (
     GroundAction("put_in", ("mint_tea_bag", "water_pitcher", "robot_hand")),

@@ -5,11 +5,11 @@ from __future__ import annotations
 import pytest
 
 from vbp_asp.errors import OptionError
-from vbp_asp.loader import parse_task
-from vbp_asp.planner import PlanOptions, expand_modes, plan_task
-from vbp_asp.result import Status
-from vbp_asp.validate import validate_plan
-from vbp_asp.views import parse_views
+from vbp_asp.pddl.loader import parse_task
+from vbp_asp.solver.outcome import Status
+from vbp_asp.task.validate import validate_plan
+from vbp_asp.vbp.planner import PlanOptions, expand_modes, plan_task
+from vbp_asp.vbp.views import parse_views
 
 # Two heaters: view 1 (no device predicates) prefers the cheap one, which can
 # never be switched on -- MODIFY pins it, so view 2 has no plan: `failed`.

@@ -10,13 +10,18 @@ from collections import deque
 
 import pytest
 
-from tests.task_builder import atom, lit, typed, schema, make_task, steps, BENCHMARKS
-
-from vbp_asp.reachability import relaxed_reachable
-from vbp_asp.task import (
-    Action, Atom, CostTerm, Equality, GroundAction, Literal, Predicate, Task, TypedName,
+from tests.task_builder import BENCHMARKS, atom, make_task, schema, steps, typed
+from vbp_asp.task.model import (
+    Action,
+    Atom,
+    Equality,
+    GroundAction,
+    Literal,
+    Predicate,
+    Task,
+    TypedName,
 )
-
+from vbp_asp.task.reachability import relaxed_reachable
 
 TYPES = {"block": ("object",), "hand": ("object",)}
 
@@ -236,7 +241,7 @@ def test_kitchen_sized_task_matches_brute_force() -> None:
 def test_every_benchmark_goal_atom_is_relaxed_reachable() -> None:
     if not os.path.exists(os.path.join(os.path.dirname(__file__), "..", "vbp_asp", "loader.py")):
         pytest.skip("PDDL loader not available")
-    from vbp_asp.loader import load_task
+    from vbp_asp.pddl.loader import load_task
 
     for domain in sorted(os.listdir(BENCHMARKS)):
         folder = os.path.join(BENCHMARKS, domain)

@@ -7,8 +7,7 @@ import sys
 import zipfile
 from pathlib import Path
 
-from vbp_asp.compiler import encoding_files
-from vbp_asp.resources import encodings_dir
+from vbp_asp.asp.encodings import encoding_files, encodings_dir
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -28,7 +27,7 @@ def test_a_built_wheel_ships_and_finds_the_encodings(tmp_path: Path) -> None:
         archive.extractall(site)
     shipped = {p.name for p in (site / "vbp_asp" / "encodings_data").glob("*.lp")}
     assert shipped == {p.name for p in (ROOT / "encodings").glob("*.lp")}
-    probe = ("import vbp_asp.resources as r, vbp_asp.compiler as c; "
+    probe = ("import vbp_asp.asp.encodings as r, vbp_asp.asp.compiler as c; "
              "print(r.encodings_dir()); assert all(p.is_file() for p in c.encoding_files('O'))")
     run = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True,
                          text=True, timeout=60, env={"PYTHONPATH": str(site), "PATH": ""})

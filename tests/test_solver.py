@@ -1,7 +1,7 @@
 """The solver driver on inline tasks: semantics, proofs, statuses, limits.
 
 Every plan is also replayed by a tiny simulator written here (independent of
-both the encodings and vbp_asp.validate).
+both the encodings and vbp_asp.task.validate).
 """
 
 from __future__ import annotations
@@ -12,10 +12,10 @@ from pathlib import Path
 import pytest
 
 from vbp_asp.errors import OptionError
-from vbp_asp.loader import load_task, parse_task
-from vbp_asp.result import Status
-from vbp_asp.solver import SolverEvent, SolverOptions, solve
-from vbp_asp.task import GroundAction, Task
+from vbp_asp.pddl.loader import load_task, parse_task
+from vbp_asp.solver.outcome import Status
+from vbp_asp.solver.solve import SolverEvent, SolverOptions, solve
+from vbp_asp.task.model import GroundAction, Task
 
 BENCH = Path(__file__).resolve().parents[2] / "shared" / "benchmarks"
 

@@ -12,10 +12,10 @@ from pathlib import Path
 
 import pytest
 
-from vbp_asp.loader import load_task
-from vbp_asp.result import Status
-from vbp_asp.solver import SolverOptions, solve
-from vbp_asp.validate import validate_plan
+from vbp_asp.pddl.loader import load_task
+from vbp_asp.solver.outcome import Status
+from vbp_asp.solver.solve import SolverOptions, solve
+from vbp_asp.task.validate import validate_plan
 
 BENCH = Path(__file__).resolve().parents[2] / "shared" / "benchmarks"
 

@@ -1,4 +1,4 @@
-"""The state-space prover of mode O (vbp_asp.state_search) on small ground tasks."""
+"""The state-space prover of mode O (vbp_asp.search.astar) on small ground tasks."""
 
 from __future__ import annotations
 
@@ -8,11 +8,12 @@ import time
 
 from clingo import Function
 
-from vbp_asp.ground_task import GroundTask
-from vbp_asp.lmcut import lmcut
-from vbp_asp.state_prover import SYNC_STATES, BackgroundSearch, StateSpaceProver
-from vbp_asp.state_search import (SearchProblem, SearchResult, SearchStatus, astar,
-                                  optimal_actions)
+from vbp_asp.search.alternatives import optimal_actions
+from vbp_asp.search.astar import astar
+from vbp_asp.search.lmcut import lmcut
+from vbp_asp.search.problem import SearchProblem, SearchResult, SearchStatus
+from vbp_asp.search.prover import SYNC_STATES, BackgroundSearch, StateSpaceProver
+from vbp_asp.task.ground import GroundTask
 
 
 def ground(actions: list[tuple[str, tuple[int, ...], tuple[int, ...], tuple[int, ...],

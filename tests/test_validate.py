@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import pytest
 
-from tests.task_builder import atom, schema, make_task, step, steps
-
-from vbp_asp.task import (
-    Action, Atom, CostTerm, Equality, GroundAction, Literal, Predicate, Task, TypedName,
+from tests.task_builder import atom, make_task, schema, step
+from vbp_asp.task.model import (
+    CostTerm,
+    Task,
 )
-from vbp_asp.validate import simulate, validate_plan
-
+from vbp_asp.task.validate import simulate, validate_plan
 
 # -- the task under test --------------------------------------------------------
 

@@ -8,9 +8,9 @@ from pathlib import Path
 import pytest
 
 from vbp_asp.errors import InputFileError, ViewsError
-from vbp_asp.loader import parse_task
-from vbp_asp.task import Task
-from vbp_asp.views import View, load_views, parse_views, single_view
+from vbp_asp.pddl.loader import parse_task
+from vbp_asp.task.model import Task
+from vbp_asp.vbp.views import View, load_views, parse_views, single_view
 
 PREDICATES = ("present", "hot", "cold", "inside", "open", "on")
 

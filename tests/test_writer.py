@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from vbp_asp.loader import load_task, parse_goal, parse_task
 from vbp_asp.pddl import parse_domain, problem_to_pddl
-from vbp_asp.task import Task
+from vbp_asp.pddl.loader import load_task, parse_goal, parse_task
+from vbp_asp.task.model import Task
 
 BENCHMARKS = Path(__file__).resolve().parents[2] / "shared" / "benchmarks"
 

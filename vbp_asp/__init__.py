@@ -5,7 +5,7 @@ The pipeline, one module per stage: ``pddl`` (text -> ``task.Task``), ``views``
 (task -> ASP), ``solver`` (clingo, modes S/O), ``validate`` (independent
 simulator), ``planner`` (Algorithm 1), with ``api`` and ``cli`` on top.
 
-The public names below are imported lazily, so ``import vbp_asp.task`` (or the
+The public names below are imported lazily, so ``import vbp_asp.task.model`` (or the
 CLI's start-up) does not pay for loading clingo.
 """
 
@@ -18,13 +18,13 @@ __version__ = "0.1.0"
 
 _PUBLIC = {
     "plan": "vbp_asp.api",
-    "load_task": "vbp_asp.loader",
-    "load_views": "vbp_asp.views",
-    "PlanResult": "vbp_asp.result",
-    "Status": "vbp_asp.result",
-    "ViewResult": "vbp_asp.result",
-    "GroundAction": "vbp_asp.task",
-    "Task": "vbp_asp.task",
+    "load_task": "vbp_asp.pddl.loader",
+    "load_views": "vbp_asp.vbp.views",
+    "PlanResult": "vbp_asp.vbp.result",
+    "Status": "vbp_asp.solver.outcome",
+    "ViewResult": "vbp_asp.vbp.result",
+    "GroundAction": "vbp_asp.task.model",
+    "Task": "vbp_asp.task.model",
 }
 
 __all__ = sorted(_PUBLIC)

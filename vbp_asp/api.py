@@ -9,10 +9,10 @@
 
 from __future__ import annotations
 
-from vbp_asp.planner import PlanOptions, ViewCallback, plan_task
-from vbp_asp.result import PlanResult
-from vbp_asp.task import Task
-from vbp_asp.views import ViewSpec
+from vbp_asp.task.model import Task
+from vbp_asp.vbp.planner import PlanOptions, ViewCallback, plan_task
+from vbp_asp.vbp.result import PlanResult
+from vbp_asp.vbp.views import ViewSpec
 
 
 def plan(

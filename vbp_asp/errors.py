@@ -3,7 +3,7 @@
 Every error carries an optional source position and renders like clingo's and
 gcc's own messages, ``path:line:col: error: message``, so editors can jump to it.
 Library code raises these; only the CLI turns them into text and exit codes
-(see :mod:`vbp_asp.exitcodes`).
+(see :mod:`vbp_asp.cli.exitcodes`).
 """
 
 from __future__ import annotations

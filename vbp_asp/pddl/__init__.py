@@ -1,4 +1,4 @@
-"""PDDL front end: a position-keeping lexer and a parser into vbp_asp.task.Task."""
+"""PDDL front end: a position-keeping lexer and a parser into vbp_asp.task.model.Task."""
 
 from vbp_asp.pddl.domain import Domain
 from vbp_asp.pddl.lexer import Token, tokenize

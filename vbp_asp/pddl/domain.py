@@ -28,7 +28,7 @@ from dataclasses import dataclass
 from vbp_asp.errors import InputFileError, SourcePos
 from vbp_asp.pddl.formulas import Effects, Scope, parse_condition, parse_effect
 from vbp_asp.pddl.lexer import tokenize
-from vbp_asp.pddl.sexpr import Cursor, Source, SList, Word, read_expression
+from vbp_asp.pddl.sexpr import Cursor, SList, Source, Word, read_expression
 from vbp_asp.pddl.symbols import (
     Requirements,
     Signature,
@@ -38,7 +38,14 @@ from vbp_asp.pddl.symbols import (
     parse_requirements,
     typed_list,
 )
-from vbp_asp.task import ROOT_TYPE, Action, Equality, Literal, Predicate, TypedName
+from vbp_asp.task.model import (
+    ROOT_TYPE,
+    Action,
+    Equality,
+    Literal,
+    Predicate,
+    TypedName,
+)
 
 _SECTIONS = (":requirements", ":types", ":constants", ":predicates", ":functions")
 _UNSUPPORTED_SECTIONS = (":derived", ":durative-action", ":constraints", ":process",

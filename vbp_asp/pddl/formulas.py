@@ -19,9 +19,9 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
-from vbp_asp.pddl.sexpr import Cursor, Node, Source, SList, Word, describe
+from vbp_asp.pddl.sexpr import Cursor, Node, SList, Source, Word, describe
 from vbp_asp.pddl.symbols import Requirements, Signature, type_str
-from vbp_asp.task import ROOT_TYPE, Atom, CostTerm, Equality, Literal, Predicate
+from vbp_asp.task.model import ROOT_TYPE, Atom, CostTerm, Equality, Literal, Predicate
 
 #: Condition keywords outside the fragment -> the feature name reported.
 _UNSUPPORTED_CONDITIONS = {

@@ -1,7 +1,7 @@
 """The PDDL parser's entry points: domain text, problem text, goal formulas.
 
 The work is split by what is read: :mod:`.domain` (``(define (domain ...))``),
-:mod:`.problem` (``(define (problem ...))`` into a :class:`~vbp_asp.task.Task`)
+:mod:`.problem` (``(define (problem ...))`` into a :class:`~vbp_asp.task.model.Task`)
 and :mod:`.formulas` (conditions and effects). Errors are
 :class:`~vbp_asp.errors.PddlSyntaxError` (malformed text),
 :class:`~vbp_asp.errors.PddlSemanticError` (unknown names, arities, types,
@@ -19,7 +19,7 @@ from vbp_asp.pddl.lexer import tokenize
 from vbp_asp.pddl.problem import parse_problem
 from vbp_asp.pddl.sexpr import Source, read_expression
 from vbp_asp.pddl.symbols import Signature, TypeTable
-from vbp_asp.task import Literal, Task
+from vbp_asp.task.model import Literal, Task
 
 __all__ = ["Domain", "parse_domain", "parse_goal_formula", "parse_problem"]
 

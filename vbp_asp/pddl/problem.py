@@ -19,9 +19,9 @@ import logging
 from vbp_asp.errors import SourcePos
 from vbp_asp.pddl.domain import Domain, parse_root, read_objects
 from vbp_asp.pddl.formulas import Scope, parse_condition, parse_natural
-from vbp_asp.pddl.sexpr import Cursor, Source, SList, Word, describe
+from vbp_asp.pddl.sexpr import Cursor, SList, Source, Word, describe
 from vbp_asp.pddl.symbols import Requirements, Signature, parse_requirements
-from vbp_asp.task import Atom, Literal, Task
+from vbp_asp.task.model import Atom, Task
 
 logger = logging.getLogger(__name__)
 

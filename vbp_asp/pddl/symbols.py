@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 from vbp_asp.errors import PddlSemanticError, SourcePos
 from vbp_asp.pddl.sexpr import Cursor, Source, Word
-from vbp_asp.task import ROOT_TYPE, Predicate
+from vbp_asp.task.model import ROOT_TYPE, Predicate
 
 logger = logging.getLogger(__name__)
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 import textwrap
 from collections.abc import Collection, Iterable
 
-from vbp_asp.task import ROOT_TYPE, Literal, Task, is_variable
+from vbp_asp.task.model import ROOT_TYPE, Literal, Task, is_variable
 
 
 def schema_constants(task: Task) -> frozenset[str]:

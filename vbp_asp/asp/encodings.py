@@ -1,0 +1,47 @@
+"""Locate the shipped ASP encodings (``encodings/*.lp``).
+
+In a wheel the top-level ``encodings/`` folder is installed as the data package
+``vbp_asp.encodings_data`` (see ``pyproject.toml``); in a source checkout or an
+editable install it is found beside the package. The folder deliberately has no
+``__init__.py``: it would shadow Python's own ``encodings`` module.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from collections.abc import Mapping
+from pathlib import Path
+
+
+def encodings_dir() -> Path:
+    """The directory holding the ``.lp`` encodings."""
+    spec = importlib.util.find_spec("vbp_asp.encodings_data")
+    if spec is not None and spec.submodule_search_locations:
+        for location in spec.submodule_search_locations:
+            if Path(location, "transition.lp").is_file():
+                return Path(location)
+    return Path(__file__).resolve().parents[2] / "encodings"
+
+
+def encoding_path(name: str) -> Path:
+    """Path of one encoding file, e.g. ``encoding_path("incremental.lp")``."""
+    return encodings_dir() / name
+
+
+#: Encoding files per mode letter, in load order (all under ``encodings/``).
+_ENCODINGS: Mapping[str, tuple[str, ...]] = {
+    "O": ("reachability.lp", "relevance.lp", "transition.lp", "sequential.lp",
+          "sequential_order.lp", "goal_count.lp", "landmarks.lp", "mutex.lp", "goal.lp"),
+    "S": ("reachability.lp", "relevance.lp", "exists_step.lp", "mutex.lp", "goal.lp"),
+    # Not a planning mode: mode O's relaxation for proofs with zero-cost actions.
+    "Z": ("reachability.lp", "relevance.lp", "zero_relaxed.lp", "mutex.lp"),
+}
+
+
+def encoding_files(mode: str) -> list[Path]:
+    """The encoding files mode ``"O"`` (sequential) or ``"S"`` (exists-step) loads
+    (``"Z"``: mode O's zero-cost relaxation, used for proofs only)."""
+    letter = mode.strip().upper()
+    if letter not in _ENCODINGS:
+        raise ValueError(f"mode must be 'S' or 'O' (got '{mode}')")
+    return [encoding_path(name) for name in _ENCODINGS[letter]]

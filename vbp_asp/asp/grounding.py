@@ -1,0 +1,130 @@
+"""The grounded ``base`` program read back into Python, and the facts derived from it.
+
+After gringo has grounded ``base`` (compiled task + ``reachability.lp`` +
+``relevance.lp``), its symbolic atoms hold the ground task the step programs
+will use: the candidate actions with their preconditions, effects and costs,
+the initial state and the goal. :func:`read_ground_task` collects them;
+from that the driver computes, outside ASP,
+
+- an action order (:func:`order_facts`): ``aid(A,I)`` numbers the candidates by
+  their layer in the relaxed planning graph (ties by the symbol order), and
+  per fluent ``first/2``, ``next/3``, ``last/2`` chain the actions that mention or
+  change it in that order (read by ``exists_step.lp``);
+- the LM-cut bound and landmarks (:mod:`vbp_asp.search.lmcut`, :func:`landmark_facts`);
+- the ground mutex groups of the verified invariants (:func:`mutex_facts`).
+
+Both are added as facts through the backend before the first step is grounded.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+import clingo
+from clingo import Function, Number, Symbol
+
+from vbp_asp.search.lmcut import RelaxedAction, relaxed_levels
+from vbp_asp.task.ground import GroundTask
+from vbp_asp.task.invariants import synthesize_invariants
+from vbp_asp.task.model import Atom, Task
+
+
+def read_ground_task(atoms: clingo.SymbolicAtoms) -> GroundTask:
+    """Collect the ground task from a Control whose ``base`` part is grounded."""
+    fluent_ids: dict[Symbol, int] = {}
+
+    def fid(symbol: Symbol) -> int:
+        return fluent_ids.setdefault(symbol, len(fluent_ids))
+
+    init = [fid(sa.symbol.arguments[0]) for sa in atoms.by_signature("init", 1)]
+    goal = [fid(sa.symbol.arguments[0]) for sa in atoms.by_signature("goal", 1)]
+    ngoal = [fid(sa.symbol.arguments[0]) for sa in atoms.by_signature("ngoal", 1)]
+    candidates = sorted(sa.symbol.arguments[0] for sa in atoms.by_signature("candidate", 1))
+    index = {act: i for i, act in enumerate(candidates)}
+    tables: dict[str, list[list[int]]] = {}
+    for name in ("pre", "npre", "add", "del"):
+        table: list[list[int]] = [[] for _ in candidates]
+        for sa in atoms.by_signature(name, 2):
+            act, fluent = sa.symbol.arguments
+            if act in index:
+                table[index[act]].append(fid(fluent))
+        tables[name] = table
+    cost = [0] * len(candidates)
+    for sa in atoms.by_signature("cost", 2):
+        act, value = sa.symbol.arguments
+        if act in index:
+            cost[index[act]] += value.number
+    # Order the candidates by relaxed layer: causal chains then mostly run forward.
+    relaxed = [RelaxedAction(tuple(p), tuple(a), 1) for p, a in zip(tables["pre"], tables["add"])]
+    levels = relaxed_levels(len(fluent_ids), init, relaxed)
+    order = sorted(range(len(candidates)), key=lambda i: (levels[i], candidates[i]))
+
+    def pick(table: list[list[int]]) -> tuple[tuple[int, ...], ...]:
+        return tuple(tuple(table[i]) for i in order)
+
+    return GroundTask(
+        fluents=tuple(sorted(fluent_ids, key=fluent_ids.__getitem__)),
+        actions=tuple(candidates[i] for i in order), pre=pick(tables["pre"]),
+        npre=pick(tables["npre"]), add=pick(tables["add"]), delete=pick(tables["del"]),
+        cost=tuple(cost[i] for i in order), init=tuple(init), goal=tuple(goal),
+        ngoal=tuple(ngoal))
+
+
+def order_facts(task: GroundTask) -> list[Symbol]:
+    """``aid(A,I)`` (1-based position), the per-fluent chains first/next/last and
+    ``chained(F)`` for every fluent some candidate mentions or changes."""
+    facts = [Function("aid", [act, Number(i)]) for i, act in enumerate(task.actions, start=1)]
+    touching: dict[int, list[int]] = {}
+    for i in range(len(task.actions)):
+        for fluent in {*task.pre[i], *task.npre[i], *task.add[i], *task.delete[i]}:
+            touching.setdefault(fluent, []).append(i)
+    for fluent, chain in touching.items():
+        f = task.fluents[fluent]
+        facts.append(Function("chained", [f]))
+        facts.append(Function("first", [f, task.actions[chain[0]]]))
+        for a, b in zip(chain, chain[1:]):
+            facts.append(Function("next", [f, task.actions[a], task.actions[b]]))
+        facts.append(Function("last", [f, task.actions[chain[-1]]]))
+    return facts
+
+
+def landmark_facts(task: GroundTask, cuts: Iterable[Sequence[int]]) -> list[Symbol]:
+    """``lmcut(I)`` and ``lm(I,A)`` per cut (indices into ``task.actions``),
+    ``lm_disjoint`` if no action is in two cuts."""
+    facts: list[Symbol] = []
+    seen: set[int] = set()
+    disjoint = True
+    for number, cut in enumerate(cuts, start=1):
+        facts.append(Function("lmcut", [Number(number)]))
+        for action in cut:
+            disjoint = disjoint and action not in seen
+            seen.add(action)
+            facts.append(Function("lm", [Number(number), task.actions[action]]))
+    if facts and disjoint:
+        facts.append(Function("lm_disjoint"))
+    return facts
+
+
+def mutex_facts(task: Task, ground: GroundTask) -> list[Symbol]:
+    """``mutex(G,F)`` for the ground groups of the task's verified invariants
+    (:mod:`vbp_asp.task.invariants`: at most one atom of a group holds in any
+    reachable state), and ``mutex_exact(G)`` when exactly one always holds: one
+    atom of G is true initially and every candidate action that deletes an atom
+    of G adds another one (so the count never drops below one)."""
+    atoms = [Atom(f.arguments[0].string, tuple(a.string for a in f.arguments[1:]))
+             for f in ground.fluents]
+    index = {atom: i for i, atom in enumerate(atoms)}
+    init = set(ground.init)
+    facts: list[Symbol] = []
+    number = 0
+    for invariant in synthesize_invariants(task):
+        for group in invariant.ground_groups(task, atoms):
+            number += 1
+            members = {index[atom] for atom in group}
+            for fluent in sorted(members):
+                facts.append(Function("mutex", [Number(number), ground.fluents[fluent]]))
+            if len(members & init) == 1 and all(
+                    not members.intersection(dels) or members.intersection(adds)
+                    for adds, dels in zip(ground.add, ground.delete)):
+                facts.append(Function("mutex_exact", [Number(number)]))
+    return facts

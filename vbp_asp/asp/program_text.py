@@ -1,0 +1,42 @@
+"""The clingo command-line pipeline: one view as a self-contained program.
+
+``vbp-asp compile`` (and ``plan --keep-programs``) write, for one view, the
+task's facts and schema rules (``compiler.compile_task``), followed by the
+shipped encodings unrolled to a fixed horizon (``fixed_horizon.unroll``),
+so that plain clingo, without vbp-asp's incremental driver, finds the view's
+plan::
+
+    vbp-asp compile domain.pddl problem.pddl -o view.lp
+    python -m clingo view.lp            # every clingo option applies
+
+The horizon is a ``#const`` (``-c horizon=N`` overrides it). In mode ``O`` a
+horizon of at least the one the driver's proof reached gives the driver's
+optimal cost, because horizon h holds every plan of at most h steps.
+"""
+
+from __future__ import annotations
+
+from vbp_asp.asp.compiler import compile_task
+from vbp_asp.asp.encodings import encoding_files
+from vbp_asp.asp.fixed_horizon import unroll_files
+from vbp_asp.task.model import Pins, Task
+
+
+def program_text(task: Task, pins: Pins | None, mode: str, horizon: int) -> str:
+    """The self-contained fixed-horizon program of ``task`` under ``pins``."""
+    compiled = compile_task(task, pins)
+    letter = mode.strip().upper()
+    lines = [
+        f"% vbp-asp view program: domain '{task.domain_name}', problem '{task.problem_name}', "
+        f"mode {letter}.",
+        "% Run: python -m clingo view.lp [-c horizon=N] [clingo options]",
+        "",
+    ]
+    if compiled.false_static_goals:
+        failed = ", ".join(str(lit) for lit in compiled.false_static_goals)
+        lines += [f"% goal literals on static predicates are false: {failed}", "#false."]
+    lines += [f"{symbol}." for symbol in compiled.facts]
+    lines += ["", compiled.rules]
+    encodings = unroll_files(encoding_files(letter))
+    encodings = encodings.replace("#const horizon=1.", f"#const horizon={horizon}.", 1)
+    return "\n".join(lines) + "\n" + encodings

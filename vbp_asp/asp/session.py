@@ -1,0 +1,272 @@
+"""One multi-shot clingo Control for one task, reused across horizons.
+
+A :class:`HorizonSession` loads the encodings of a mode, adds the compiled
+facts through the backend and the schema rules as the ``base`` part, grounds
+``base`` once (reading the ground task back, :mod:`vbp_asp.asp.grounding`), and
+then extends the horizon shot by shot (``step(t)`` and ``check(t)``). Only
+``query(h)`` of the horizon being solved is true and the steps after it are
+switched off, so any grounded horizon can be solved (again) at any time. Each
+:meth:`HorizonSession.solve` runs clingo asynchronously so that a time limit
+can interrupt it; the best model seen so far survives an interruption.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from enum import Enum
+from pathlib import Path
+
+import clingo
+from clingo import Function, Number
+
+from vbp_asp.asp.compiler import CompiledTask
+from vbp_asp.asp.grounding import order_facts, read_ground_task
+from vbp_asp.asp.symbols import fluent_symbol, ground_action
+from vbp_asp.task.ground import GroundTask
+from vbp_asp.task.model import GroundAction, Literal
+
+log = logging.getLogger(__name__)
+
+#: Seconds per wait on a running solve (bounds the delay of a signal).
+_WAIT_SLICE = 0.1
+
+
+class ShotStatus(Enum):
+    """How one solve call ended."""
+
+    UNSAT = "unsat"              # no model (under the bound) at this horizon
+    OPTIMAL = "optimal"          # best model found and the search space exhausted
+    INTERRUPTED = "interrupted"  # time limit hit (a model may have been found)
+    SAT = "sat"                  # a model, optimization not requested
+
+
+@dataclass(frozen=True)
+class Model:
+    """A plan read off one answer set; steps in order, actions of a step in aid order."""
+
+    plan: tuple[GroundAction, ...]
+    steps: tuple[tuple[GroundAction, ...], ...]
+    cost: int
+
+
+@dataclass(frozen=True)
+class ShotResult:
+    status: ShotStatus
+    model: Model | None
+
+
+class HorizonSession:
+    """A clingo Control holding base, step(1..h) and check(0..h) of one task."""
+
+    def __init__(self, compiled: CompiledTask, encodings: Sequence[Path],
+                 arguments: Sequence[str], stats: SolveStats, size_stats: bool = True) -> None:
+        """``stats`` collects times and shots; with ``size_stats`` also the horizon
+        and the ground program size (off for side sessions sharing ``stats``)."""
+        self._ctl = clingo.Control(list(arguments), logger=_log_clingo, message_limit=20)
+        self._stats = stats
+        self._size_stats = size_stats
+        self.horizon = -1   # the horizon being solved
+        self.grounded = -1  # the largest grounded horizon
+        self._costs: dict[clingo.Symbol, int] = {}
+        self._aid: dict[clingo.Symbol, int] = {}
+        #: Asked while a shot runs; True interrupts it (mode O: another prover finished).
+        self.stop_when: Callable[[], bool] | None = None
+        for path in encodings:
+            self._ctl.load(str(path))
+        self.add_facts(compiled.facts)
+        self._ctl.add("base", [], compiled.rules)
+
+    @property
+    def stats(self) -> SolveStats:
+        """The statistics this session adds to (shared with its side sessions)."""
+        return self._stats
+
+    def add_facts(self, facts: Iterable[clingo.Symbol]) -> None:
+        """Add facts through the backend (visible to every later grounding)."""
+        with self._ctl.backend() as backend:
+            for symbol in facts:
+                backend.add_rule([backend.add_atom(symbol)])
+
+    def set_external(self, symbol: clingo.Symbol, value: bool) -> None:
+        """Assign an external atom of the encodings (e.g. ``order_on``)."""
+        self._ctl.assign_external(symbol, value)
+
+    # -- grounding ----------------------------------------------------------------
+
+    def ground_base(self) -> GroundTask:
+        """Ground ``base`` and ``check(0)``, add the action order; return the ground task."""
+        self._ground([("base", []), ("check", [Number(0)])])
+        self.grounded = 0
+        self.select(0)
+        task = read_ground_task(self._ctl.symbolic_atoms)
+        self._costs = dict(zip(task.actions, task.cost))
+        self._aid = {act: i for i, act in enumerate(task.actions)}
+        self.add_facts(order_facts(task))
+        return task
+
+    def unreachable_goals(self, goal: Sequence[Literal]) -> list[Literal]:
+        """Goal literals the delete relaxation proves unreachable (after ground_base).
+
+        A positive goal atom without ``reach/1``; a negative goal whose atom is
+        true initially and deleted by no reachable action.
+        """
+        atoms = self._ctl.symbolic_atoms
+        deleted = ({sa.symbol.arguments[1] for sa in atoms.by_signature("del", 2)}
+                   if any(not literal.positive for literal in goal) else set())
+        missing: list[Literal] = []
+        for literal in goal:
+            fluent = fluent_symbol(literal.atom)
+            if literal.positive:
+                if atoms[Function("reach", [fluent])] is None:
+                    missing.append(literal)
+            elif atoms[Function("init", [fluent])] is not None and fluent not in deleted:
+                missing.append(literal)
+        return missing
+
+    def extend_to(self, horizon: int, deadline: float | None = None) -> bool:
+        """Ground the steps up to ``horizon`` and select it (see :meth:`select`).
+
+        With a ``deadline`` (``time.monotonic()`` value) grounding stops between
+        steps once it has passed; then nothing is selected and False is returned.
+        """
+        while self.grounded < horizon:
+            if deadline is not None and time.monotonic() >= deadline:
+                return False
+            t = self.grounded + 1
+            self._ground([("step", [Number(t)]), ("check", [Number(t)])])
+            self.grounded = t
+        self.select(horizon)
+        return True
+
+    def select(self, horizon: int) -> None:
+        """Solve at ``horizon`` (<= grounded) from now on: only ``query(horizon)`` is
+        true, and the steps beyond it are switched off (``inactive(t)``)."""
+        if horizon > self.grounded:
+            self.extend_to(horizon)
+            return
+        for t in range(self.grounded + 1):
+            self._ctl.assign_external(Function("query", [Number(t)]), t == horizon)
+            if t > 0:
+                self._ctl.assign_external(Function("inactive", [Number(t)]), t > horizon)
+        self.horizon = horizon
+        if self._size_stats:
+            self._stats.horizon = max(self._stats.horizon, horizon)
+
+    def _ground(self, parts: list[tuple[str, list[clingo.Symbol]]]) -> None:
+        started = time.monotonic()
+        self._ctl.ground(parts)
+        self._stats.ground_seconds += time.monotonic() - started
+
+    # -- solving ------------------------------------------------------------------
+
+    def solve(self, *, optimize: bool, bound: int | None = None,
+              time_limit: float | None = None) -> ShotResult:
+        """Solve at the current horizon.
+
+        ``optimize``: minimize cost (else stop at the first model); ``bound``:
+        only models of cost <= bound; ``time_limit``: seconds, None = no limit.
+        """
+        if time_limit is not None and time_limit <= 0:
+            return ShotResult(ShotStatus.INTERRUPTED, None)
+        config = self._ctl.configuration.solve
+        if optimize:
+            config.opt_mode = "opt" if bound is None else f"opt,{bound}"
+            config.models = "0"
+        else:
+            config.opt_mode = "ignore" if bound is None else f"enum,{bound}"
+            config.models = "1"
+        found: list[Model] = []
+
+        def on_model(model: clingo.Model) -> None:
+            found.append(self._read_model(model))
+
+        started = time.monotonic()
+        deadline = None if time_limit is None else started + time_limit
+        with self._ctl.solve(on_model=on_model,
+                             async_=True) as handle:  # type: ignore[union-attr]
+            # Wait in short slices: Python handles signals (Ctrl-C, SIGTERM) only
+            # between calls, so one long wait would delay an interruption.
+            finished = False
+            try:
+                while not finished:
+                    left = _WAIT_SLICE if deadline is None else min(_WAIT_SLICE, deadline - time.monotonic())
+                    if left <= 0 or (self.stop_when is not None and self.stop_when()):
+                        break
+                    finished = handle.wait(left)
+            finally:
+                if not finished:
+                    handle.cancel()
+            result = handle.get()
+        self._stats.solve_seconds += time.monotonic() - started
+        self._stats.shots += 1
+        self._record_size()
+        model = found[-1] if found else None
+        if not finished or result.interrupted:
+            return ShotResult(ShotStatus.INTERRUPTED, model)
+        if model is None:
+            return ShotResult(ShotStatus.UNSAT, None)
+        if optimize and result.exhausted:
+            return ShotResult(ShotStatus.OPTIMAL, model)
+        return ShotResult(ShotStatus.SAT, model)
+
+    def plan_model(self, plan: Sequence[clingo.Symbol]) -> Model:
+        """The model of a plan found outside clingo (candidate action symbols, one
+        per step), without solving: the state-space search's plans are sequences
+        of this session's own candidate actions, and the planner validates every
+        plan on the task. (Having clingo confirm it at its horizon cost 0.05-0.1 s
+        of grounding per kitchen view.) The horizon it implies and the ground size
+        of ``base`` are recorded as if solved."""
+        if self._size_stats:
+            self._stats.horizon = max(self._stats.horizon, len(plan))
+            if not self._stats.ground_rules:
+                step = self._ctl.statistics.get("problem", {}).get("lpStep", {})
+                self._stats.ground_rules = int(step.get("rules", 0))
+                self._stats.ground_atoms = len(self._ctl.symbolic_atoms)
+        steps = tuple((ground_action(action),) for action in plan)
+        return Model(tuple(step[0] for step in steps), steps,
+                     sum(self._costs[action] for action in plan))
+
+    def _record_size(self) -> None:
+        if not self._size_stats:
+            return
+        lp = self._ctl.statistics.get("problem", {}).get("lp", {})
+        self._stats.ground_rules = int(lp.get("rules", 0))
+        self._stats.ground_atoms = int(lp.get("atoms", 0))
+
+    def _read_model(self, model: clingo.Model) -> Model:
+        """The plan in a model: occurs(act(name,args..),t) by t, then by aid.
+
+        The cost is summed from the ``cost/2`` facts, not taken from the model:
+        with optimization switched off clingo reports none.
+        """
+        by_step: dict[int, list[clingo.Symbol]] = {}
+        for symbol in model.symbols(shown=True):
+            if symbol.name == "occurs" and len(symbol.arguments) == 2:
+                act, t = symbol.arguments
+                by_step.setdefault(t.number, []).append(act)
+        steps = tuple(tuple(ground_action(a) for a in sorted(by_step[t], key=self._aid.__getitem__))
+                      for t in sorted(by_step))
+        cost = sum(self._costs[a] for acts in by_step.values() for a in acts)
+        return Model(tuple(a for step in steps for a in step), steps, cost)
+
+
+
+
+def _log_clingo(code: clingo.MessageCode, message: str) -> None:
+    log.debug("clingo %s: %s", code.name, message.strip())
+
+
+@dataclass
+class SolveStats:
+    """What one solver call measured (clingo statistics, summed over shots)."""
+
+    horizon: int = 0
+    ground_rules: int = 0
+    ground_atoms: int = 0
+    ground_seconds: float = 0.0
+    solve_seconds: float = 0.0
+    shots: int = 0
+    searched_states: int = 0  # states of the state-space search that settled it (0: none did)

@@ -1,0 +1,5 @@
+"""cli: TODO docstring."""
+
+from vbp_asp.cli.main import main
+
+__all__ = ["main"]

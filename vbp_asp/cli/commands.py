@@ -1,0 +1,213 @@
+"""The work behind each ``vbp-asp`` sub-command; :mod:`vbp_asp.cli.main` parses and dispatches.
+
+Each ``run_*`` takes the parsed arguments and returns the exit code. Results go
+to stdout, progress and messages to stderr; output files are written
+atomically.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+from vbp_asp.cli.deadline import hard_deadline
+from vbp_asp.cli import exitcodes
+from vbp_asp.cli.report import result_json, table, view_progress
+from vbp_asp.errors import OptionError, SourcePos
+from vbp_asp.files import read_text, write_atomic
+from vbp_asp.pddl.loader import load_task
+from vbp_asp.pddl.planfile import format_plan, parse_plan_positions
+from vbp_asp.solver.outcome import Status
+from vbp_asp.solver.solve import SolverOptions, solve
+from vbp_asp.task.validate import validate_plan
+from vbp_asp.vbp.catalog import CatalogRun, export_file_name, load_catalog, run_catalog
+from vbp_asp.vbp.pinfile import offer_to_json, read_offer
+from vbp_asp.vbp.planner import (
+    PlanOptions,
+    ViewProgram,
+    expand_modes,
+    plan_task,
+    view_program,
+)
+from vbp_asp.vbp.result import PlanResult, ViewResult
+from vbp_asp.vbp.views import load_views, single_view
+
+
+def _plan_options(args: argparse.Namespace) -> PlanOptions:
+    return PlanOptions(modes=args.modes, timeout=args.timeout, max_horizon=args.max_horizon,
+                       seed=args.seed, clingo_args=args.clingo_args,
+                       state_limit=args.state_limit, pin_alternatives=args.pin_alternatives)
+
+
+def _err(text: str) -> None:
+    print(text, file=sys.stderr, flush=True)
+
+
+def run_plan(args: argparse.Namespace) -> int:
+    """``vbp-asp plan``: plan one problem, print the IPC plan (or JSON).
+
+    In a real process the whole run, loading included, is watched by
+    :func:`vbp_asp.cli.deadline.hard_deadline`, so ``--timeout`` holds even while
+    clingo grounds a big program.
+    """
+    started = time.monotonic()
+    records: list[ViewResult] = []
+
+    def expired() -> int:
+        reason = (f"the time limit of {args.timeout:g}s ran out in view {len(records) + 1} "
+                  f"while clingo was grounding (grounding cannot be interrupted)")
+        result = PlanResult(Status.TIMEOUT, reason=reason, views=list(records),
+                            seconds=time.monotonic() - started)
+        if args.json:
+            print(json.dumps(result_json(result), indent=2))
+        if not args.quiet:
+            _err(f"status: timeout: {reason} ({result.seconds:.2f}s)")
+        return exitcodes.TIMEOUT
+
+    with hard_deadline(args.timeout, expired, enabled=not args.in_process) as deadline:
+        task = load_task(args.domain, args.problem)
+        views = load_views(args.views, task) if args.views else single_view(task)
+        options = _plan_options(args)
+        expand_modes(options.modes, len(views.views))
+        keep = Path(args.keep_programs) if args.keep_programs else None
+        if keep is not None:
+            keep.mkdir(parents=True, exist_ok=True)
+
+        def on_view(record: ViewResult) -> None:
+            records.append(record)
+            if not args.quiet:
+                _err(view_progress(record, len(views.views)))
+
+        def on_program(program: ViewProgram, record: ViewResult) -> None:
+            if keep is None:
+                return
+            stem = keep / f"view-{program.index}"
+            write_atomic(f"{stem}.pins.json", json.dumps(offer_to_json(program.offer), indent=2))
+            write_atomic(f"{stem}.lp", program.text(max(1, record.outcome.stats.horizon)))
+
+        result = plan_task(task, views, options, on_view=on_view, on_program=on_program)
+        deadline.finish()
+    if args.json:
+        print(json.dumps(result_json(result), indent=2))
+    if result.status.has_plan:
+        text = format_plan(result.plan, result.cost or 0, result.unit_cost)
+        if args.plan_file:
+            write_atomic(args.plan_file, text)
+        if not args.json:
+            print(text, end="" if text.endswith("\n") else "\n")
+    if not args.quiet:
+        tail = f": {result.reason}" if result.reason else ""
+        _err(f"status: {result.status}{tail} ({result.seconds:.2f}s)")
+    return exitcodes.BY_STATUS[str(result.status)]
+
+
+def run_catalog_command(args: argparse.Namespace) -> int:
+    """``vbp-asp catalog``: run (or ``--export``) every goal of a catalog."""
+    catalog = load_catalog(args.catalog)
+    if args.export:
+        from vbp_asp.pddl.writer import problem_to_pddl
+
+        out = Path(args.export)
+        out.mkdir(parents=True, exist_ok=True)
+        for entry in catalog.entries:
+            write_atomic(out / export_file_name(entry), problem_to_pddl(catalog.task_for(entry)))
+        _err(f"wrote {len(catalog.entries)} problems to {out}")
+        return exitcodes.SOLVED
+    options = _plan_options(args)
+    view_count = len(catalog.views.views) if catalog.views else 1
+    expand_modes(options.modes, view_count)
+    only = tuple(x.strip() for x in args.only.split(",") if x.strip())
+    unknown = [x for x in only if x not in {e.id for e in catalog.entries}]
+    if unknown:
+        raise OptionError(f"--only names unknown goal ids: {', '.join(unknown)}")
+
+    def on_result(run: CatalogRun) -> None:
+        if not args.quiet:
+            mark = "ok" if run.as_expected else "UNEXPECTED"
+            cost = "-" if run.result.cost is None else run.result.cost
+            _err(f"goal {run.entry.id}: {run.result.status} cost {cost} "
+                 f"{run.result.seconds:.2f}s [{mark}]")
+
+    runs = run_catalog(catalog, options, on_result=on_result, only=only)
+    if args.json:
+        print(json.dumps([{"id": r.entry.id, "expect": r.entry.expect,
+                           "as_expected": r.as_expected, **result_json(r.result)}
+                          for r in runs], indent=2))
+    else:
+        rows = []
+        for r in runs:
+            view_costs = "/".join("-" if v.cost is None else str(v.cost) for v in r.result.views)
+            rows.append([r.entry.id, r.result.status, "-" if r.result.cost is None else r.result.cost,
+                         view_costs or "-", f"{r.result.seconds:.2f}",
+                         r.entry.expect, "yes" if r.as_expected else "NO"])
+        print(table(["goal", "status", "cost", "view costs", "seconds", "expected", "ok"], rows))
+    return exitcodes.SOLVED if all(r.as_expected for r in runs) else exitcodes.FAILED
+
+
+def run_compile(args: argparse.Namespace) -> int:
+    """``vbp-asp compile``: one view's self-contained ASP program (clingo pipeline)."""
+    task = load_task(args.domain, args.problem)
+    views = load_views(args.views, task) if args.views else single_view(task)
+    mode = expand_modes(args.mode, 1)
+    index = args.view or len(views.views)
+    if index > len(views.views):
+        raise OptionError(f"--view {index}: there are only {len(views.views)} views")
+    offer = read_offer(args.pins, task) if args.pins else None
+    if offer is None and index > 1:
+        raise OptionError(f"--view {index} needs --pins (written by 'vbp-asp plan "
+                          f"--keep-programs DIR' as DIR/view-{index}.pins.json)")
+    program = view_program(task, views.views[index - 1], offer, mode)
+    horizon = args.horizon
+    if horizon is None:
+        # Mode S: the first horizon with a plan (the makespan), not wherever the
+        # time-bounded cost improvement stopped, so the program is reproducible.
+        outcome = solve(program.filtered.task, mode, pins=program.pins,
+                        options=SolverOptions(timeout=args.timeout, s_improve_budget=0.0))
+        if not outcome.status.has_plan:
+            _err(f"note: the view has no plan ({outcome.status}: {outcome.reason}); "
+                 f"writing it at horizon {max(1, outcome.stats.horizon)}")
+        horizon = max(1, outcome.stats.horizon)
+    text = program.text(horizon)
+    if args.output:
+        write_atomic(args.output, text)
+    else:
+        sys.stdout.write(text)
+    return exitcodes.SOLVED
+
+
+def run_validate(args: argparse.Namespace) -> int:
+    """``vbp-asp validate``: simulate a plan on the full task."""
+    task = load_task(args.domain, args.problem)
+    steps = parse_plan_positions(read_text(args.plan), args.plan)
+    plan = [step for step, _ in steps]
+    report = validate_plan(task, plan)
+    if report.valid:
+        kind = "unit cost" if task.unit_cost else "general cost"
+        print(f"plan valid: {len(plan)} steps, cost = {report.cost} ({kind})")
+        return exitcodes.SOLVED
+    # The failing step's position; a missed goal points at the last step (or 1:1).
+    if report.step is not None:
+        where = steps[report.step - 1][1]
+    else:
+        where = steps[-1][1] if steps else SourcePos(args.plan, 1, 1)
+    print(f"{where}: error: plan invalid: {report.message}", file=sys.stderr)
+    return exitcodes.PLAN_INVALID
+
+
+def run_encodings(args: argparse.Namespace) -> int:
+    """``vbp-asp encodings``: the encoding files a plain clingo call needs."""
+    from vbp_asp.asp.encodings import encoding_files
+
+    mode = expand_modes(args.mode, 1)
+    print(" ".join(str(p) for p in encoding_files(mode)))
+    return exitcodes.SOLVED
+
+
+def run_bench(args: argparse.Namespace) -> int:
+    """``vbp-asp bench``: see :mod:`vbp_asp.bench.run`."""
+    from vbp_asp.bench.run import main as bench_main
+
+    return bench_main(args.args)

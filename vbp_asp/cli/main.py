@@ -1,0 +1,243 @@
+"""The ``vbp-asp`` command line (SPEC §6): plan, catalog, compile, validate, encodings, bench.
+
+Every input error is printed as one ``path:line:col: error: ...`` line on stderr
+and mapped to the exit codes of :mod:`vbp_asp.cli.exitcodes`; no traceback reaches
+the user except for internal errors, which exit with 40.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import logging
+import os
+import shlex
+import signal
+import sys
+import threading
+import traceback
+from collections.abc import Iterator, Sequence
+from types import FrameType
+
+from vbp_asp.argtypes import positive_float, whole_number
+from vbp_asp.cli import exitcodes
+from vbp_asp.cli.deadline import interrupted_message, signal_escalation
+from vbp_asp.errors import OptionError, UnsupportedFeatureError, VbpError
+
+log = logging.getLogger("vbp_asp")
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that raises OptionError instead of exiting with code 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        raise OptionError(f"{message} (see 'vbp-asp {self.prog.split()[-1]} --help')"
+                          if " " in self.prog else message)
+
+
+
+
+
+
+_positive_int = whole_number(1)
+_non_negative_int = whole_number(0)
+
+
+def _add_solver_options(cmd: argparse.ArgumentParser, default_modes: str) -> None:
+    cmd.add_argument("--modes", default=default_modes,
+                     help="one letter per view, S (fast) or O (proven minimal cost); "
+                          f"one letter for all views (default {default_modes})")
+    cmd.add_argument("--timeout", type=positive_float, default=None,
+                     help="time limit in seconds for the whole run (per goal for catalog)")
+    cmd.add_argument("--max-horizon", type=_positive_int, default=200,
+                     help="largest horizon (steps) tried per view (default 200)")
+    cmd.add_argument("--seed", type=int, default=0, help="clingo's random seed (default 0)")
+    cmd.add_argument("--state-limit", type=_non_negative_int, default=1_500_000,
+                     help="states mode O's exhaustive search may visit, ~350 bytes each "
+                          "(default 1500000; 0: clingo's horizon proof only)")
+    cmd.add_argument("--pin-alternatives", action="store_true",
+                     help="where a view's cost is minimal and its state space small, MODIFY "
+                          "pins the steps of every plan of that cost, not only the plan's")
+    cmd.add_argument("--clingo", default="", metavar="'ARGS'",
+                     help="options passed to clingo, e.g. --clingo='--opt-strategy=usc'")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of every sub-command."""
+    parser = _Parser(prog="vbp-asp", description="View-based planning on answer set programming.")
+    parser.add_argument("--version", action="version", version="vbp-asp 0.1.0")
+    common = _Parser(add_help=False)
+    common.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    cmd = sub.add_parser("plan", parents=[common], help="plan one problem (the main job)")
+    cmd.add_argument("domain")
+    cmd.add_argument("problem")
+    cmd.add_argument("--views", default=None, help="views file (YAML); none: one view")
+    _add_solver_options(cmd, "S")
+    cmd.add_argument("--plan-file", default=None, help="also write the plan to this file")
+    cmd.add_argument("--json", action="store_true", help="print the result as JSON")
+    cmd.add_argument("--keep-programs", default=None, metavar="DIR",
+                     help="write each view's ASP program and pins to DIR")
+
+    cmd = sub.add_parser("catalog", parents=[common], help="run every goal of a goal catalog")
+    cmd.add_argument("catalog")
+    _add_solver_options(cmd, "S")
+    cmd.add_argument("--only", default="", help="comma-separated goal ids to run")
+    cmd.add_argument("--json", action="store_true", help="print the results as JSON")
+    cmd.add_argument("--export", default=None, metavar="DIR",
+                     help="write each entry as a standalone PDDL problem instead of planning")
+
+    cmd = sub.add_parser("compile", parents=[common], help="write one view's self-contained ASP program")
+    cmd.add_argument("domain")
+    cmd.add_argument("problem")
+    cmd.add_argument("--views", default=None)
+    cmd.add_argument("--view", type=_positive_int, default=None, help="view number (1-based)")
+    cmd.add_argument("--pins", default=None, help="pins file of the view (from --keep-programs)")
+    cmd.add_argument("--mode", default="O", help="O (sequential) or S (parallel)")
+    cmd.add_argument("--horizon", type=_positive_int, default=None,
+                     help="horizon of the program (default: the one vbp-asp's solver reaches)")
+    cmd.add_argument("--timeout", type=positive_float, default=None,
+                     help="time limit for finding the default horizon")
+    cmd.add_argument("-o", "--output", default=None, help="output file (default: stdout)")
+
+    cmd = sub.add_parser("validate", parents=[common], help="check a plan against a task")
+    cmd.add_argument("domain")
+    cmd.add_argument("problem")
+    cmd.add_argument("plan")
+
+    cmd = sub.add_parser("encodings", parents=[common], help="print the encoding files (for plain clingo)")
+    cmd.add_argument("--mode", default="O", help="O (sequential) or S (parallel)")
+
+    cmd = sub.add_parser("bench", parents=[common], help="benchmarks side by side with Fast Downward")
+    cmd.add_argument("args", nargs=argparse.REMAINDER)
+    return parser
+
+
+def _configure_logging(quiet: bool) -> None:
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("%(message)s"))
+    root = logging.getLogger("vbp_asp")
+    root.handlers[:] = [handler]
+    root.setLevel(logging.ERROR if quiet else logging.WARNING)
+    root.propagate = False
+
+
+def _raise_interrupt(signum: int, frame: FrameType | None) -> None:
+    raise KeyboardInterrupt(signal.Signals(signum).name)
+
+
+@contextlib.contextmanager
+def _sigterm_interrupts() -> Iterator[None]:
+    """While inside: SIGTERM raises KeyboardInterrupt in the main thread, like Ctrl-C,
+    so that ``kill`` stops a run as cleanly as Ctrl-C does (atomic output files are
+    not left half-written). The previous handler is restored on the way out. Off the
+    main thread (where Python cannot install handlers) nothing changes."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the console script; returns the exit code.
+
+    ``argv`` None means the real command line (console script, ``python -m``):
+    after an interruption the process then ends at once with exit code 20,
+    since a clingo search thread may still be running and would make a normal
+    interpreter shutdown abort.
+    """
+    code = _main(argv)
+    if argv is None and code == _INTERRUPTED:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(exitcodes.TIMEOUT)
+    return exitcodes.TIMEOUT if code == _INTERRUPTED else code
+
+
+def _bench(argv: list[str]) -> int:
+    """``vbp-asp bench ARGS``: the benchmark has its own option parser."""
+    from vbp_asp.bench.run import main as bench_main
+
+    try:
+        return bench_main(argv)
+    except VbpError as exc:
+        print(exc.render(), file=sys.stderr)
+        return exitcodes.INPUT_ERROR
+
+
+#: Internal marker returned by :func:`_main` for an interrupted run.
+_INTERRUPTED = -1
+
+
+def _main(argv: Sequence[str] | None) -> int:
+    args_list = list(sys.argv[1:] if argv is None else argv)
+    if args_list[:1] == ["bench"]:
+        return _bench(args_list[1:])
+    try:
+        args = build_parser().parse_args(args_list)
+    except OptionError as exc:
+        print(exc.render(), file=sys.stderr)
+        return exitcodes.INPUT_ERROR
+    except SystemExit as exc:  # --help / --version
+        return int(exc.code or 0)
+    _configure_logging(args.quiet)
+    # In process (tests, embedding) nothing may end the process: see vbp_asp.cli.deadline.
+    args.in_process = argv is not None
+    from vbp_asp.cli import commands  # deferred: keeps --help fast
+
+    handlers = {
+        "plan": commands.run_plan,
+        "catalog": commands.run_catalog_command,
+        "compile": commands.run_compile,
+        "validate": commands.run_validate,
+        "encodings": commands.run_encodings,
+        "bench": commands.run_bench,
+    }
+    try:
+        args.clingo_args = _clingo_args(getattr(args, "clingo", ""))
+        with _sigterm_interrupts(), signal_escalation(enabled=not args.in_process):
+            return handlers[args.command](args)
+    except UnsupportedFeatureError as exc:
+        print(exc.render(), file=sys.stderr)
+        return exitcodes.UNSUPPORTED
+    except VbpError as exc:
+        print(exc.render(), file=sys.stderr)
+        return exitcodes.INPUT_ERROR
+    except KeyboardInterrupt as exc:
+        print(interrupted_message(exc.args[0] if exc.args else None), file=sys.stderr)
+        return _INTERRUPTED
+    except ValueError as exc:
+        if args.command != "bench":  # bench reports its bad settings as ValueError
+            return _internal_error(exc)
+        print(f"error: {exc}", file=sys.stderr)
+        return exitcodes.INPUT_ERROR
+    except Exception as exc:  # a bug: say so, with the traceback to report
+        return _internal_error(exc)
+
+
+def _clingo_args(text: str) -> tuple[str, ...]:
+    """``--clingo='ARGS'`` split like a shell would; a bad quote is an option error."""
+    try:
+        return tuple(shlex.split(text)) if text else ()
+    except ValueError as exc:
+        raise OptionError(f"--clingo: {exc}") from None
+
+
+def _internal_error(exc: BaseException) -> int:
+    traceback.print_exception(exc, file=sys.stderr)
+    print(f"error: internal error: {type(exc).__name__}: {exc} (a bug; please report it)",
+          file=sys.stderr)
+    return exitcodes.INTERNAL_ERROR
+
+
+def json_dump(data: object) -> str:
+    """JSON text as the CLI prints it."""
+    return json.dumps(data, indent=2, sort_keys=False)
+
+

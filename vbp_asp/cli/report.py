@@ -1,0 +1,72 @@
+"""Rendering results for people and programs: progress lines, tables, JSON.
+
+Pure functions from result values to text or JSON-ready dicts; the CLI decides
+where the text goes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from vbp_asp.vbp.result import PlanResult, ViewResult
+
+
+def view_progress(record: ViewResult, view_count: int) -> str:
+    """One progress line for a solved (or failed) view, as printed on stderr."""
+    out = record.outcome
+    cost = "-" if out.cost is None else str(out.cost)
+    proven = " (proven)" if out.optimal else ""
+    return (f"view {record.index}/{view_count} [{record.mode}] {out.status}: "
+            f"{len(record.predicates)} predicates, {record.actions_offered} actions "
+            f"({len(record.actions_removed)} removed, {record.actions_pinned} pinned), "
+            f"horizon {out.stats.horizon}, cost {cost}{proven}, {record.seconds:.2f}s")
+
+
+def view_json(record: ViewResult) -> dict[str, Any]:
+    """The per-view record of ``--json`` (SPEC §6)."""
+    out = record.outcome
+    return {
+        "index": record.index,
+        "mode": record.mode,
+        "status": str(out.status),
+        "predicates": list(record.predicates),
+        "actions_offered": record.actions_offered,
+        "actions_removed": list(record.actions_removed),
+        "actions_pinned": record.actions_pinned,
+        "ground_rules": out.stats.ground_rules,
+        "ground_atoms": out.stats.ground_atoms,
+        "horizon": out.stats.horizon,
+        "plan": [str(step) for step in out.plan],
+        "cost": out.cost,
+        "optimality_proven": out.optimal,
+        "proof": out.proof,
+        "reason": out.reason,
+        "ground_seconds": round(out.stats.ground_seconds, 4),
+        "solve_seconds": round(out.stats.solve_seconds, 4),
+        "searched_states": out.stats.searched_states,
+        "alternatives": [str(step) for step in out.alternatives],
+        "seconds": round(record.seconds, 4),
+    }
+
+
+def result_json(result: PlanResult) -> dict[str, Any]:
+    """The whole result of ``--json``."""
+    return {
+        "status": str(result.status),
+        "cost": result.cost,
+        "cost_kind": "unit cost" if result.unit_cost else "general cost",
+        "plan": [str(step) for step in result.plan],
+        "reason": result.reason,
+        "seconds": round(result.seconds, 4),
+        "views": [view_json(record) for record in result.views],
+    }
+
+
+def table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
+    """A plain aligned text table."""
+    cells = [[str(h) for h in headers]] + [[str(c) for c in row] for row in rows]
+    widths = [max(len(row[i]) for row in cells) for i in range(len(headers))]
+    lines = ["  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip() for row in cells]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)

@@ -1,0 +1,187 @@
+"""Mode S's object-restricted plan improvement: weighted A* guided by h_FF.
+
+clingo minimizes cost over the plans of one exists-step horizon, then the next.
+Where a cheaper plan is built differently (another container, more steps: it
+first exists at a much larger horizon), that stalls. Kitchen 0+3, view 2 with
+the microwave pinned for both liquids: clingo stays at cost 18 for 40 s at
+horizons 4 and 5. Told to find cost 16 (both liquids heated in the glass),
+it refutes horizon 4, leaves 5-7 open after 30 s each and needs 13 s at 8.
+
+A cheaper plan seldom needs objects that the current plan and the goal leave
+alone. :func:`improve` therefore searches the sub-task of the candidate actions
+whose arguments all lie in the objects of the incumbent plan and of the goal
+(194 of 1 228 actions there) with weighted A* (f = g + 2 h_FF; Hoffmann & Nebel
+2001; FF's heuristic made cost-aware through h_add's best supporters, as in
+Fast Downward), FF's helpful actions only, and every state with g + h_FF >=
+the incumbent's cost dropped. It finds a 16 after 59 evaluated states
+(0.01 s). Without helpful actions and that pruning it needed 1 483 states
+(0.15 s), and fruitless searches on the other combined goals 1-2 s each.
+The search is incomplete on purpose (restricted, inadmissible pruning,
+bounded): its plans are only taken when cheaper, and mode S claims no
+optimality anyway.
+"""
+
+from __future__ import annotations
+
+import heapq
+import time
+from collections.abc import Iterable, Sequence
+
+from vbp_asp.asp.symbols import ground_action
+from vbp_asp.search.problem import SearchProblem
+from vbp_asp.search.pruning import members
+from vbp_asp.task.ground import GroundTask
+from vbp_asp.task.model import GroundAction
+
+#: Weight of h_FF in f = g + WEIGHT * h.
+WEIGHT = 2
+#: States whose h_FF is computed at most (~0.1-0.3 ms each with 200-350 actions).
+MAX_EVALUATIONS = 2_000
+#: How many evaluations pass between two looks at the clock.
+_CHECK_EVERY = 16
+
+
+def restricted_actions(ground: GroundTask, plan: Iterable[GroundAction]) -> list[int]:
+    """The candidate actions whose arguments all lie in the objects of ``plan``
+    and of the goal's atoms."""
+    objects = {arg for step in plan for arg in step.args}
+    for fluent in (*ground.goal, *ground.ngoal):  # f("predicate", "object", ...)
+        objects.update(argument.string for argument in ground.fluents[fluent].arguments[1:])
+    return [index for index, action in enumerate(ground.actions)
+            if all(arg in objects for arg in ground_action(action).args)]
+
+
+def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
+            deadline: float | None) -> tuple[int, tuple[int, ...]] | None:
+    """A plan (cost, action indices) of cost < ``bound`` over the ``allowed``
+    actions of ``problem``, or None if the bounded search found none.
+
+    Weighted A* on f = g + WEIGHT * h_FF. As in FF, a state's successors come
+    from its helpful actions only (those adding a fluent its relaxed plan
+    needs; every applicable action where the relaxed plan is empty but negative
+    goal literals are still open), and a state whose g + h_FF reaches ``bound`` is dropped: the search
+    is a quick probe for a cheaper plan, not a proof that none exists. At most
+    MAX_EVALUATIONS states are evaluated.
+    """
+    if not problem.searchable or not allowed:
+        return None
+    actions = []  # (index, (pre, npre, add, keep, cost)) as in SearchProblem.stepping
+    for index in allowed:
+        pre, npre, add, delete, cost = problem.actions[index]
+        actions.append((index, (pre, npre, add, ~delete, cost)))
+    heuristic = RelaxedPlanHeuristic(problem, allowed)
+    admissible = problem.goal_bound()
+    goal, ngoal = problem.goal, problem.ngoal
+    init = problem.init
+    estimates = {init: heuristic(init)}  # state -> (h_FF, fluents its relaxed plan needs)
+    if estimates[init] is None:
+        return None
+    best: dict[int, tuple[int, int, int]] = {init: (0, init, -1)}  # g, parent, action
+    queue = [(0, 0, 0, init)]
+    pushed = 0
+    while queue:
+        _, g, _, state = heapq.heappop(queue)
+        if best[state][0] < g:
+            continue
+        if goal & state == goal and not ngoal & state:
+            return g, _path(best, init, state)
+        estimate = estimates[state]
+        assert estimate is not None
+        needed = estimate[1]  # 0: only negative goal literals are open; try every action
+        for index, (pre, npre, add, keep, cost) in actions:
+            if state & pre != pre or state & npre or (needed and not add & needed):
+                continue
+            successor, g_next = (state & keep) | add, g + cost
+            known = best.get(successor)
+            if known is not None and known[0] <= g_next:
+                continue
+            lower = admissible(successor)
+            if lower is None or g_next + lower >= bound:
+                continue
+            if successor not in estimates:
+                if len(estimates) >= MAX_EVALUATIONS or (
+                        len(estimates) % _CHECK_EVERY == 0 and deadline is not None
+                        and time.monotonic() >= deadline):
+                    return None
+                estimates[successor] = heuristic(successor)
+            estimate = estimates[successor]
+            if estimate is None or g_next + estimate[0] >= bound:
+                continue
+            best[successor] = (g_next, state, index)
+            pushed += 1
+            heapq.heappush(queue, (g_next + WEIGHT * estimate[0], g_next, pushed, successor))
+    return None
+
+
+class RelaxedPlanHeuristic:
+    """h_FF: the cost of a relaxed plan extracted along h_add's best supporters
+    (negative preconditions and deletes ignored), with the mask of the fluents
+    that plan needs and the state lacks (for the helpful actions); None: the
+    goal is relaxed-unreachable from the state, so the state is a dead end."""
+
+    def __init__(self, problem: SearchProblem, allowed: Sequence[int]) -> None:
+        self._pre = [members(problem.actions[i][0]) for i in allowed]
+        self._add = [members(problem.actions[i][2]) for i in allowed]
+        self._cost = [problem.actions[i][4] for i in allowed]
+        self._goal = members(problem.goal)
+        self._by_pre: dict[int, list[int]] = {}
+        for local, pre in enumerate(self._pre):
+            for fluent in pre:
+                self._by_pre.setdefault(fluent, []).append(local)
+        self._free = [local for local, pre in enumerate(self._pre) if not pre]
+
+    def __call__(self, state: int) -> tuple[int, int] | None:
+        pre, add, cost = self._pre, self._add, self._cost
+        # h_add, counting one per action on top of its cost so that zero-cost
+        # chains still prefer fewer actions; supporter[f]: the action reaching f cheapest.
+        reached: dict[int, int] = {}
+        supporter: dict[int, int] = {}
+        queue = [(0, fluent) for fluent in members(state)]
+        for _, fluent in queue:
+            reached[fluent] = 0
+        missing = [len(p) for p in pre]
+        summed = [0] * len(pre)
+
+        def support(local: int, value: int) -> None:
+            for fluent in add[local]:
+                if value < reached.get(fluent, value + 1):
+                    reached[fluent], supporter[fluent] = value, local
+                    heapq.heappush(queue, (value, fluent))
+
+        for local in self._free:
+            support(local, cost[local] + 1)
+        done: set[int] = set()
+        while queue:
+            value, fluent = heapq.heappop(queue)
+            if fluent in done or value > reached[fluent]:
+                continue
+            done.add(fluent)
+            for local in self._by_pre.get(fluent, ()):
+                summed[local] += value
+                missing[local] -= 1
+                if missing[local] == 0:
+                    support(local, summed[local] + cost[local] + 1)
+        chosen: set[int] = set()
+        open_ = [fluent for fluent in self._goal if not state >> fluent & 1]
+        needed = 0
+        while open_:
+            fluent = open_.pop()
+            if needed >> fluent & 1 or state >> fluent & 1:
+                continue
+            needed |= 1 << fluent
+            if fluent not in supporter:
+                return None
+            local = supporter[fluent]
+            if local not in chosen:
+                chosen.add(local)
+                open_.extend(pre[local])
+        return sum(cost[local] for local in chosen), needed
+
+
+def _path(best: dict[int, tuple[int, int, int]], init: int, state: int) -> tuple[int, ...]:
+    steps: list[int] = []
+    while state != init:
+        _, state, action = best[state]
+        steps.append(action)
+    return tuple(reversed(steps))
+

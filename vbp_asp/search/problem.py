@@ -1,0 +1,113 @@
+"""search.problem: TODO docstring."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+from enum import Enum
+
+from vbp_asp.task.ground import GroundTask
+
+
+def budget(states: int, work: int, actions: int) -> int:
+    """``states``, or fewer where each state has many actions to test:
+    at most ``work // actions``."""
+    return max(1, min(states, work // max(1, actions)))
+
+
+class SearchStatus(str, Enum):
+    """How one search ended."""
+
+    OPTIMAL = "optimal"        # a goal state at minimal cost
+    UNSOLVABLE = "unsolvable"  # every reachable state expanded, none satisfies the goal
+    LIMIT = "limit"            # the state budget ran out
+    STOPPED = "stopped"        # time ran out or the caller stopped it
+
+
+@dataclass(frozen=True)
+class SearchResult:
+    """``cost`` and ``plan`` (indices of ground actions): a minimal-cost plan
+    (OPTIMAL only); ``states``: how many distinct states were generated;
+    ``guidance``: the lower bound that guided the search, in words."""
+
+    status: SearchStatus
+    cost: int | None = None
+    plan: tuple[int, ...] = ()
+    states: int = 0
+    seconds: float = 0.0
+    guidance: str = ""
+
+
+@dataclass(frozen=True)
+class SearchProblem:
+    """A ground task as bit masks over fluent numbers (picklable, clingo-free)."""
+
+    actions: tuple[tuple[int, int, int, int, int], ...]  # (pre, npre, add, del, cost)
+    init: int
+    goal: int
+    ngoal: int
+    #: Disjunctive action landmarks of the initial state with their cost shares
+    #: (LM-cut's cuts, :meth:`with_landmarks`); empty: the goal-count bound only.
+    landmarks: tuple[tuple[tuple[int, ...], int], ...] = ()
+
+    @staticmethod
+    def of(ground: GroundTask) -> SearchProblem:
+        actions = tuple((_mask(p), _mask(q), _mask(a), _mask(d), c) for p, q, a, d, c in zip(
+            ground.pre, ground.npre, ground.add, ground.delete, ground.cost))
+        return SearchProblem(actions, _mask(ground.init), _mask(ground.goal),
+                             _mask(ground.ngoal))
+
+    def with_landmarks(self, cuts: Sequence[Sequence[int]],
+                       shares: Sequence[int]) -> SearchProblem:
+        """The same task with LM-cut's cuts (action indices) and their cost
+        shares, for :func:`astar`'s landmark bound."""
+        return replace(self, landmarks=tuple((tuple(cut), share)
+                                             for cut, share in zip(cuts, shares) if share > 0))
+
+    @property
+    def guidance(self) -> str:
+        """The lower bound :func:`astar` uses on this problem, in words."""
+        if self.landmarks:
+            return "admissible bound: the larger of goal count and LM-cut's landmarks"
+        return "consistent goal-count bound"
+
+    @property
+    def searchable(self) -> bool:
+        """A* needs non-negative costs."""
+        return all(action[4] >= 0 for action in self.actions)
+
+    def stepping(self) -> list[tuple[int, int, int, int, int]]:
+        """The actions as (pre, npre, add, keep, cost), keep = ~del: applicable iff
+        state & pre == pre and not state & npre; successor (state & keep) | add,
+        as in PDDL (an atom both added and deleted holds)."""
+        return [(pre, npre, add, ~delete, cost) for pre, npre, add, delete, cost in self.actions]
+
+    def goal_bound(self) -> Callable[[int], int | None]:
+        """The consistent lower bound on a state's cost to the goal,
+        c_min * ceil(open goal literals / k); None: no plan from that state."""
+        goal, ngoal = self.goal, self.ngoal
+        c_min = min((action[4] for action in self.actions), default=0)
+        k = max(((add & goal).bit_count() + (delete & ngoal).bit_count()
+                 for _, _, add, delete, _ in self.actions), default=0)
+
+        def bound(state: int) -> int | None:
+            open_literals = (goal & ~state).bit_count() + (ngoal & state).bit_count()
+            if open_literals == 0:
+                return 0
+            if k == 0:
+                return None
+            return c_min * -(-open_literals // k)
+        return bound
+
+
+def unsolvable_reason(result: SearchResult) -> str:
+    """The reason of an ``unsolvable`` outcome proven by an exhausted search."""
+    return (f"no reachable state satisfies the goal (exhaustive search of all "
+            f"{result.states} states of the ground task)")
+
+
+def _mask(fluents: tuple[int, ...]) -> int:
+    mask = 0
+    for fluent in fluents:
+        mask |= 1 << fluent
+    return mask

@@ -1,0 +1,63 @@
+"""What the solver modes share: options, progress events, the clock, outcomes."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class SolverOptions:
+    """Options of one :func:`vbp_asp.solver.solve` call.
+
+    - ``timeout``: seconds this call may take, measured from the call (None: no
+      limit). Solving is interrupted on time; grounding one horizon is not.
+    - ``max_horizon``: the largest horizon (number of steps) tried.
+    - ``seed``: clasp's random seed (runs are deterministic with one thread).
+    - ``threads``: clasp's ``--parallel-mode``.
+    - ``clingo_args``: passed to ``clingo.Control`` after the driver's own
+      arguments, so they override them (e.g. ``("--configuration=handy",)``).
+    - ``s_improve_budget``: at most this many seconds mode S spends minimizing
+      cost after its first plan (it spends about the time that first plan
+      took, at least 0.05 s).
+    - ``o_incumbent_after``: seconds mode O searches its horizons before it asks
+      the fast mode-S encoding for a first plan (an upper bound that prunes the
+      rest of the search and is returned if the proof does not finish).
+    - ``o_proof_budget``: seconds mode O may spend after it has a plan to prove
+      that plan optimal (None: until ``timeout``); when it runs out the best
+      plan is returned as ``solved`` with the bound actually proven.
+    - ``o_state_limit``: most states mode O's exhaustive state-space search
+      (:mod:`vbp_asp.search.prover`) may generate, about 350 bytes each, in a
+      child process (0: no state-space search at all, in mode S neither).
+    - ``pin_alternatives``: when the cost found is minimal and the state space
+      small, also report the actions of every other plan of that cost
+      (``SolveOutcome.alternatives``, :func:`vbp_asp.search.alternatives.optimal_actions`).
+    - ``refined_later``: a later view refines the plan (MODIFY pins its steps):
+      where the cost found is minimal, return the plan of that cost that mentions
+      the fewest objects (:mod:`vbp_asp.search.fewest_objects`).
+    - ``zero_cost_slack``: with zero-cost actions (no step bound follows from the
+      costs) mode O stops after this many consecutive horizons without a
+      cheaper plan, unless the LM-cut bound proves the plan optimal first.
+    """
+
+    timeout: float | None = None
+    max_horizon: int = 200
+    seed: int = 0
+    threads: int = 1
+    clingo_args: tuple[str, ...] = ()
+    s_improve_budget: float = 2.0
+    o_incumbent_after: float = 0.25
+    o_proof_budget: float | None = None
+    zero_cost_slack: int = 10
+    o_state_limit: int = 1_500_000
+    pin_alternatives: bool = False
+    refined_later: bool = False
+
+
+
+
+
+
+
+
+
+

@@ -1,0 +1,64 @@
+"""solver.progress: TODO docstring."""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+log = logging.getLogger("vbp_asp.solver.solve")
+
+
+@dataclass(frozen=True)
+class SolverEvent:
+    """Progress: ``kind`` is "horizon" (about to solve it), "plan" (a better plan),
+    "probe" (mode O asks mode S for a first plan), "state-search" (mode O's
+    state-space search found the minimal cost, ``horizon`` = the steps of a plan
+    of that cost) or "zero-relaxation" (mode O's proof attempt with zero-cost
+    actions, ``horizon`` = positive-cost steps);
+    ``seconds`` since the call."""
+
+    kind: str
+    horizon: int
+    cost: int | None
+    seconds: float
+
+
+EventCallback = Callable[[SolverEvent], None]
+
+
+Emit = Callable[[str, int, "int | None"], None]
+
+
+class Clock:
+    """A deadline (None: unlimited) measured with the monotonic clock."""
+
+    def __init__(self, timeout: float | None) -> None:
+        self.started = time.monotonic()
+        self.deadline = None if timeout is None else self.started + max(0.0, timeout)
+
+    def remaining(self) -> float | None:
+        return None if self.deadline is None else max(0.0, self.deadline - time.monotonic())
+
+    def expired(self) -> bool:
+        return self.deadline is not None and time.monotonic() >= self.deadline
+
+    def elapsed(self) -> float:
+        return time.monotonic() - self.started
+
+    def limit(self, seconds: float | None) -> float | None:
+        """``seconds`` capped by what is left (None: no cap at all)."""
+        remaining = self.remaining()
+        if seconds is None:
+            return remaining
+        return seconds if remaining is None else min(seconds, remaining)
+
+
+def emitter(on_event: EventCallback | None, clock: Clock) -> Emit:
+    """An ``emit(kind, horizon, cost)`` that reports to ``on_event`` and the log."""
+    def emit(kind: str, horizon: int, cost: int | None) -> None:
+        if on_event is not None:
+            on_event(SolverEvent(kind, horizon, cost, clock.elapsed()))
+        log.debug("%s: horizon %d, cost %s, %.2fs", kind, horizon, cost, clock.elapsed())
+    return emit

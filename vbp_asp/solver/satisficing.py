@@ -1,0 +1,224 @@
+"""Mode S: a good plan fast, no optimality claim.
+
+A small task (few hundred reachable states: a view 1, a pinned last view) is
+first settled by state-space search (:func:`settled_small`). Otherwise:
+
+The encoding is relaxed exists-step (``exists_step.lp``): the actions of a step
+run in a fixed order and may use each other's effects, so plans need few steps.
+The driver grows the horizon until the first one with a plan (without
+optimization); when refuting a horizon takes longer than a time slice, larger
+horizons are tried alongside (:func:`_first_plan`). It then shortens that plan
+by greedy action elimination (:mod:`vbp_asp.task.elimination`) and minimizes cost
+at that horizon under the bound ``cost < current``, then at the next horizons,
+for at most ``improve_budget`` seconds, scaled down to the time the first
+plan took (at least 0.05 s), or until two horizons in a row bring nothing.
+Last, for at most as long again, weighted A* looks for a cheaper plan over the
+actions on the objects of the plan and the goal (:mod:`vbp_asp.search.improve`):
+cheaper plans that clingo's horizons reach too late (kitchen 0+3, view 2: 18 ->
+16).
+
+Measured against a forall-step encoding (any order of a step's actions valid,
+interference forbidden per fluent): on the kitchen views exists-step needs 2-4x
+fewer steps (e.g. 2 instead of 6 for goal 2+5, view 2) and finds the first plan
+3-10x faster, on the IPC regression set it is as fast or faster; the
+forall-step encoding was therefore dropped.
+"""
+
+from __future__ import annotations
+
+import time
+
+from vbp_asp.asp.session import HorizonSession, Model, ShotStatus
+from vbp_asp.asp.symbols import ground_action
+from vbp_asp.search.astar import astar
+from vbp_asp.search.improve import improve, restricted_actions
+from vbp_asp.search.problem import (
+    SearchProblem,
+    SearchStatus,
+    budget,
+    unsolvable_reason,
+)
+from vbp_asp.solver.outcome import SolveOutcome, Status, timed_out
+from vbp_asp.solver.progress import Clock, Emit
+from vbp_asp.task.elimination import eliminate_actions
+from vbp_asp.task.ground import GroundTask
+from vbp_asp.task.model import Task
+
+#: Seconds per horizon in the first round; growth per round; share of the i-th
+#: open horizon (GAMMA**i); most horizons open at once.
+FIRST_SLICE = 0.25
+SLICE_GROWTH = 1.5
+GAMMA = 0.6
+MAX_OPEN = 3
+#: Cost improvement stops after this many exhausted horizons without a cheaper plan.
+STALE_HORIZONS = 2
+#: Improvement time: IMPROVE_FACTOR x the time to the first plan, at least
+#: IMPROVE_MIN seconds, at most the caller's budget. Measured on the kitchen
+#: catalog (SSS): a floor of 0.1 s instead of 0.25 s gives the same 15 costs at a
+#: median of 0.54 s instead of 0.83 s in-process; on the 34 IPC regression
+#: instances (mode S) two plans get slightly dearer (elevators-1 56 vs 52,
+#: visitall-7 27 vs 26). A factor of 1 instead of 2 (small views settled by
+#: state-space search): the same 15 kitchen costs for SSS and OSO, OSO's median
+#: 0.54 -> 0.49 s in-process; IPC mode S: the same costs but miconic-31 (26 vs 25).
+#: A floor of 0.05 s instead of 0.1 s (after the search-settled views and faster
+#: grounding): the same 15 kitchen costs for SSS and SSO, SSO's median 0.31 ->
+#: 0.27 s in-process; the same 34 IPC costs in mode S.
+IMPROVE_FACTOR = 1.0
+IMPROVE_MIN = 0.05
+#: Before any horizon, mode S searches the state space of small tasks up to this
+#: many states, fewer with many candidate actions (at most SMALL_TASK_WORK / actions):
+#: a few hundredths of a second (:func:`settled_small`).
+SMALL_TASK_STATES = 5_000
+SMALL_TASK_WORK = 150_000
+
+
+def settled_small(session: HorizonSession, ground: GroundTask, problem: SearchProblem,
+                  clock: Clock, max_horizon: int, emit: Emit) -> SolveOutcome | None:
+    """The outcome of a small task settled by state-space search, or None.
+
+    A view 1 of a few actions or a pinned last view often has only hundreds of
+    reachable states; :func:`vbp_asp.search.astar.astar` then finds a
+    minimal-cost plan (or proves that none exists) faster than the first
+    exists-step horizon is solved (the plan is taken as it is,
+    :meth:`HorizonSession.plan_model`). Mode S claims no
+    optimality even so (``optimal`` stays False), but the plan it returns is
+    the cheapest there is, which also spares later views the dearer
+    refinements a merely good plan can lock them into.
+    """
+    if not problem.searchable:
+        return None
+    found = astar(problem, budget(SMALL_TASK_STATES, SMALL_TASK_WORK, len(problem.actions)),
+                  clock.deadline)
+    if found.status is SearchStatus.UNSOLVABLE:
+        return SolveOutcome(Status.UNSOLVABLE, reason=unsolvable_reason(found))
+    if found.status is not SearchStatus.OPTIMAL or found.cost is None \
+            or len(found.plan) > max_horizon:
+        return None
+    model = session.plan_model([ground.actions[i] for i in found.plan])
+    emit("plan", len(found.plan), model.cost)
+    session.stats.searched_states = found.states
+    return SolveOutcome(Status.SOLVED, model.plan, model.cost, optimal=False,
+                        proof=f"cheapest plan of the state-space search ({found.states} "
+                              f"states); mode S claims no optimality")
+
+
+def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_horizon: int,
+                      improve_budget: float, emit: Emit,
+                      searched: tuple[GroundTask, SearchProblem] | None = None) -> SolveOutcome:
+    """Mode S on a session whose ``base`` is grounded (see the module docstring);
+    with ``searched`` (the session's ground task and its search form) the plan
+    is finally improved on the object-restricted task
+    (:mod:`vbp_asp.search.improve`)."""
+    started = time.monotonic()
+    first = _first_plan(session, clock, max_horizon, emit)
+    if isinstance(first, SolveOutcome):
+        return first
+    # Quick tasks get a quick improvement: the budget scales with the first plan's time.
+    improve_budget = min(improve_budget,
+                         max(IMPROVE_MIN, IMPROVE_FACTOR * (time.monotonic() - started)))
+    h, model = first
+    session.select(h)
+    best = polished(task, model)
+    emit("plan", h, best.cost)
+    proof = f"first plan at horizon {h}"
+    # Improve: minimize cost under "cost < best" at h, then at h+1, ... (larger
+    # horizons hold more plans) until the budget is spent or STALE_HORIZONS
+    # horizons in a row were exhausted without a cheaper plan.
+    deadline = Clock(improve_budget)
+    stale = 0
+    while best.cost > 0 and h < max_horizon and stale < STALE_HORIZONS:
+        budget = clock.limit(deadline.remaining())
+        if budget is None or budget <= 0:
+            break
+        better = session.solve(optimize=True, bound=best.cost - 1, time_limit=budget)
+        stale += 1
+        if better.model is not None:
+            improved = polished(task, better.model)
+            if improved.cost < best.cost:
+                best = improved
+                stale = 0
+                emit("plan", h, best.cost)
+        if better.status is ShotStatus.INTERRUPTED:
+            break
+        proof = f"first plan at horizon {first[0]}; no cheaper plan within {h} steps"
+        stop = min(d for d in (deadline.deadline, clock.deadline) if d is not None)
+        if not session.extend_to(h + 1, stop):
+            break
+        h += 1
+    if searched is not None:
+        restricted = _restricted_improvement(task, *searched, best,
+                                             Clock(clock.limit(improve_budget)))
+        if restricted is not None:
+            best = restricted
+            emit("plan", h, best.cost)
+            proof = (f"first plan at horizon {first[0]}; improved by weighted A* on the "
+                     f"actions over the plan's and the goal's objects")
+    return SolveOutcome(Status.SOLVED, best.plan, best.cost, optimal=False, proof=proof)
+
+
+#: Rounds of :func:`_restricted_improvement` (each on the objects of the last plan).
+RESTRICTED_ROUNDS = 3
+
+
+def _restricted_improvement(task: Task, ground: GroundTask, problem: SearchProblem,
+                            best: Model, clock: Clock) -> Model | None:
+    """A cheaper plan found on the actions over the objects of ``best`` and the
+    goal, repeated on the objects of each cheaper plan; None if none."""
+    improved = None
+    for _ in range(RESTRICTED_ROUNDS):
+        allowed = restricted_actions(ground, best.plan)
+        found = improve(problem, allowed, best.cost, clock.deadline)
+        if found is None:
+            break
+        cost, indices = found
+        best = polished(task, Model(tuple(ground_action(ground.actions[i]) for i in indices),
+                                    (), cost))
+        improved = best
+    return improved
+
+
+def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int,
+                emit: Emit) -> tuple[int, Model] | SolveOutcome:
+    """The first model over a few open horizons, solved round-robin.
+
+    Horizons are refuted one by one while that is fast. A horizon that does not
+    finish within its slice stays open and a larger one (+50%) joins; each round
+    gives the i-th open horizon ``slice * GAMMA**i`` seconds and then grows the
+    slice, as in Rintanen's algorithm B. Refuting h refutes every smaller horizon
+    (horizon h holds every plan of at most h steps).
+    """
+    refuted = session.horizon - 1
+    open_ = [session.horizon]
+    slice_ = FIRST_SLICE
+    while True:
+        for i, h in enumerate(open_):
+            if h <= refuted:
+                continue
+            if not session.extend_to(h, clock.deadline):
+                return timed_out(None, h, "S")
+            emit("horizon", h, None)
+            shot = session.solve(optimize=False, time_limit=clock.limit(slice_ * GAMMA ** i))
+            if shot.model is not None:
+                return h, shot.model
+            if clock.expired():
+                return timed_out(None, h, "S")
+            if shot.status is ShotStatus.UNSAT:
+                refuted = max(refuted, h)
+        if refuted >= max_horizon:
+            return SolveOutcome(Status.TIMEOUT, reason=f"no plan up to horizon {refuted}")
+        still_open = [h for h in open_ if h > refuted]
+        open_ = sorted({refuted + 1, *still_open})
+        if still_open:
+            top = open_[-1]
+            if top < max_horizon and len(open_) < MAX_OPEN:
+                open_.append(min(max_horizon, top + max(1, (top + 1) // 2)))
+            slice_ *= SLICE_GROWTH
+
+
+def polished(task: Task, model: Model) -> Model:
+    """The model's plan after greedy action elimination."""
+    plan = eliminate_actions(task, model.plan)
+    if len(plan) == len(model.plan):
+        return model
+    cost = sum(task.ground_cost(task.action(step.name), step.args) for step in plan)
+    return Model(plan, (), cost)

@@ -1,0 +1,412 @@
+"""Verified mutex invariants and proofs that a goal is unsolvable.
+
+An *invariant* is a group of predicates, each with every invariant parameter
+at one argument position and at most one *counted* position (``*``), read as
+"for every instantiation of the parameters, at most one atom of the group is
+true", e.g. ``at most one of {cold(?x), hot(?x), warm(?x)}`` or, in
+blocksworld, ``at most one of {holding(?x), on(?x, *), ontable(?x)}``.
+
+Synthesis follows Helmert's invariant synthesis in the Fast Downward
+translator: start from single fluent predicates and, whenever an action adds
+an atom of the group without deleting a group atom it requires (FD's balance
+rule), refine the candidate by a predicate the action deletes (one at a time,
+and all at once as a shortcut), within a budget of candidates.
+
+Soundness does not depend on the search: every candidate is *verified* by
+induction before it is used. (a) ``init`` has at most one true atom per
+instantiation. (b) For every action, every way its terms can be equal or
+distinct (a partition of the terms respecting types, constants and
+``(= ...)``/``(not (= ...))``) is examined; in each, the ground atoms are
+compared exactly, and for every add effect of the group with instantiation θ:
+no other distinct add effect has the same θ; and either a precondition atom
+with the same θ is the added atom or is deleted (FD's rule: under the
+hypothesis it is the only true one), or every other atom of the group at θ is
+deleted or required false (the covering rule, which needs parts without a
+counted argument). Partitions in which the preconditions contradict each other
+or the hypothesis are skipped: such an action cannot fire in a state that
+satisfies the invariant. Anything the check cannot decide counts as a failure.
+"""
+
+from __future__ import annotations
+
+import itertools
+import logging
+from collections import deque
+from collections.abc import Iterable, Iterator, Sequence
+from dataclasses import dataclass
+
+from vbp_asp.task.model import Action, Atom, Task, is_variable
+from vbp_asp.task.reachability import relaxed_reachable
+
+log = logging.getLogger(__name__)
+
+COUNTED = "*"
+_NAMES = ("?x", "?y", "?z", "?u", "?v", "?w")
+#: Candidates examined per task before the search stops (verification stays sound).
+MAX_CANDIDATES = 3000
+#: Largest group considered, and most term partitions checked per action.
+MAX_PARTS = 16
+MAX_PARTITIONS = 5000
+
+# A candidate: sorted (predicate, pattern) pairs; pattern entries are parameter
+# indices 0..k-1 or -1 for the counted position. Canonical: parameters numbered
+# by first occurrence.
+_Pattern = tuple[int, ...]
+_Candidate = tuple[tuple[str, _Pattern], ...]
+
+
+@dataclass(frozen=True, order=True)
+class InvariantPart:
+    """One predicate of a group: its arguments are parameters or ``*``."""
+
+    predicate: str
+    args: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return self.predicate + ("(" + ", ".join(self.args) + ")" if self.args else "")
+
+
+@dataclass(frozen=True)
+class Invariant:
+    """A verified "at most one true atom per parameter instantiation" group."""
+
+    parts: tuple[InvariantPart, ...]
+    parameters: tuple[str, ...]
+
+    @property
+    def predicates(self) -> tuple[str, ...]:
+        return tuple(part.predicate for part in self.parts)
+
+    def __str__(self) -> str:
+        return "at most one of {" + ", ".join(str(p) for p in self.parts) + "}"
+
+    def instance(self, atom: Atom) -> tuple[str, ...] | None:
+        """The parameter values θ of a ground atom of the group (None if not in it)."""
+        for part in self.parts:
+            if part.predicate == atom.predicate and len(part.args) == len(atom.args):
+                value = dict(zip(part.args, atom.args))
+                return tuple(value[p] for p in self.parameters)
+        return None
+
+    def ground_groups(self, task: Task, atoms: Iterable[Atom] | None = None) -> Iterator[frozenset[Atom]]:
+        """The ground mutex groups with at least two atoms, sorted by instantiation.
+
+        ``atoms`` are the candidates to group (default: the delete-relaxed
+        reachable fluent atoms, so no group mentions an impossible atom).
+        """
+        if atoms is None:
+            atoms = relaxed_reachable(task)[0]
+        groups: dict[tuple[str, ...], set[Atom]] = {}
+        for atom in atoms:
+            theta = self.instance(atom)
+            if theta is not None:
+                groups.setdefault(theta, set()).add(atom)
+        for theta in sorted(groups):
+            if len(groups[theta]) > 1:
+                yield frozenset(groups[theta])
+
+
+
+
+# -- candidates -----------------------------------------------------------------
+
+
+def _canonical(parts: Iterable[tuple[str, _Pattern]]) -> _Candidate:
+    ordered = sorted(parts)
+    rename: dict[int, int] = {}
+    for _, pattern in ordered:
+        for p in pattern:
+            if p >= 0 and p not in rename:
+                rename[p] = len(rename)
+    return tuple((pred, tuple(rename.get(p, -1) for p in pattern)) for pred, pattern in ordered)
+
+
+def _param_positions(pattern: _Pattern) -> tuple[int, ...]:
+    """Argument position of each parameter 0..k-1."""
+    positions = {p: i for i, p in enumerate(pattern) if p >= 0}
+    return tuple(positions[j] for j in range(len(positions)))
+
+
+def _theta(pattern: _Pattern, args: Sequence[object]) -> tuple[object, ...]:
+    return tuple(args[i] for i in _param_positions(pattern))
+
+
+def _to_invariant(candidate: _Candidate) -> Invariant:
+    arity = max((max(p, default=-1) + 1 for _, p in candidate), default=0)
+    names = tuple(_NAMES[j] if j < len(_NAMES) else f"?p{j}" for j in range(arity))
+    parts = tuple(
+        InvariantPart(pred, tuple(COUNTED if p < 0 else names[p] for p in pattern))
+        for pred, pattern in candidate
+    )
+    return Invariant(parts, names)
+
+
+def _embeds(small: _Candidate, big: _Candidate) -> bool:
+    """True if ``small``'s parts are parts of ``big`` under one renaming of parameters."""
+    patterns = dict(big)
+    mapping: dict[int, int] = {}
+    for pred, pattern in small:
+        other = patterns.get(pred)
+        if other is None or len(other) != len(pattern):
+            return False
+        for p, q in zip(pattern, other):
+            if (p < 0) != (q < 0) or (p >= 0 and mapping.setdefault(p, q) != q):
+                return False
+    return len(set(mapping.values())) == len(mapping)
+
+
+# -- verification ---------------------------------------------------------------
+
+
+def _init_args(task: Task) -> dict[str, list[tuple[str, ...]]]:
+    """The argument tuples of the initial atoms, per predicate."""
+    by_predicate: dict[str, list[tuple[str, ...]]] = {}
+    for atom in task.init:
+        by_predicate.setdefault(atom.predicate, []).append(atom.args)
+    return by_predicate
+
+
+def _init_ok(init_args: dict[str, list[tuple[str, ...]]], candidate: _Candidate) -> bool:
+    """No two initial atoms of the candidate share a parameter instantiation."""
+    seen: set[tuple[object, ...]] = set()
+    for pred, pattern in candidate:
+        positions = _param_positions(pattern)
+        for args in init_args.get(pred, ()):
+            theta = tuple(args[i] for i in positions)
+            if theta in seen:
+                return False
+            seen.add(theta)
+    return True
+
+
+def _partitions(task: Task, action: Action, terms: list[str]) -> Iterator[dict[str, int]] | None:
+    """Every consistent way the terms can coincide, as term -> block number.
+
+    None when there are more than MAX_PARTITIONS (the caller then gives up).
+    """
+    types = {p.name: p.types for p in action.parameters}
+    domain = {
+        t: frozenset(task.objects_of(types[t])) if is_variable(t) and t in types else frozenset({t})
+        for t in terms
+    }
+    must_differ: set[frozenset[str]] = set()
+    parent = {t: t for t in terms}
+
+    def find(t: str) -> str:
+        while parent[t] != t:
+            t = parent[t]
+        return t
+
+    for eq in action.equalities:
+        if eq.left in parent and eq.right in parent:
+            if eq.positive:
+                parent[find(eq.left)] = find(eq.right)
+            else:
+                must_differ.add(frozenset((eq.left, eq.right)))
+    nodes: dict[str, list[str]] = {}
+    for t in terms:
+        nodes.setdefault(find(t), []).append(t)
+    groups = list(nodes.values())
+    results: list[dict[str, int]] = []
+    blocks: list[tuple[list[str], frozenset[str]]] = []
+
+    def compatible(members: list[str], group: list[str]) -> bool:
+        return not any(frozenset((a, b)) in must_differ for a in members for b in group)
+
+    def assign(i: int) -> bool:
+        """Place groups i.. into blocks; False once there are too many partitions."""
+        if i == len(groups):
+            results.append({t: b for b, (members, _) in enumerate(blocks) for t in members})
+            return len(results) <= MAX_PARTITIONS
+        group = groups[i]
+        objects = frozenset.intersection(*(domain[t] for t in group))
+        if not objects or any(frozenset((a, b)) in must_differ for a in group for b in group):
+            return True  # this group can never be bound consistently: no partitions
+        for b, (members, block_objects) in enumerate(blocks):
+            shared = block_objects & objects
+            if shared and compatible(members, group):
+                blocks[b] = (members + group, shared)
+                if not assign(i + 1):
+                    return False
+                blocks[b] = (members, block_objects)
+        blocks.append((list(group), objects))
+        ok = assign(i + 1)
+        blocks.pop()
+        return ok
+
+    if not assign(0):
+        return None
+    return iter(results)
+
+
+def _action_ok(task: Task, candidate: _Candidate, action: Action) -> bool:
+    """Condition (b) of the module docstring for one action."""
+    patterns = dict(candidate)
+    adds = [a for a in action.add_effects if a.predicate in patterns]
+    if not adds:
+        return True
+    dels = [a for a in action.del_effects if a.predicate in patterns]
+    pre_pos = [l.atom for l in action.preconditions if l.positive and l.atom.predicate in patterns]
+    pre_neg = [l.atom for l in action.preconditions if not l.positive and l.atom.predicate in patterns]
+    terms = list(dict.fromkeys(t for a in (*adds, *dels, *pre_pos, *pre_neg) for t in a.args))
+    partitions = _partitions(task, action, terms)
+    if partitions is None:
+        log.debug("too many term partitions in %s; candidate not verified", action.name)
+        return False
+    return all(
+        _ok_under(candidate, patterns, block, adds, dels, pre_pos, pre_neg) for block in partitions
+    )
+
+
+def _ok_under(
+    candidate: _Candidate,
+    patterns: dict[str, _Pattern],
+    block: dict[str, int],
+    adds: list[Atom],
+    dels: list[Atom],
+    pre_pos: list[Atom],
+    pre_neg: list[Atom],
+) -> bool:
+    """Condition (b) for one partition of the action's terms (ground atoms exactly)."""
+
+    def image(atom: Atom) -> tuple[str, tuple[int, ...]]:
+        return atom.predicate, tuple(block[t] for t in atom.args)
+
+    def theta(im: tuple[str, tuple[int, ...]]) -> tuple[object, ...]:
+        return _theta(patterns[im[0]], im[1])
+
+    required = {image(a) for a in pre_pos}
+    forbidden = {image(a) for a in pre_neg}
+    if required & forbidden:
+        return True  # inapplicable under this partition
+    held: dict[tuple[object, ...], tuple[str, tuple[int, ...]]] = {}
+    for im in required:
+        if held.setdefault(theta(im), im) != im:
+            return True  # requires two group atoms at one θ: no state satisfies that
+    added: dict[tuple[object, ...], tuple[str, tuple[int, ...]]] = {}
+    for im in {image(a) for a in adds}:
+        if added.setdefault(theta(im), im) != im:
+            return False  # two distinct group atoms made true at one θ
+    deleted = {image(a) for a in dels}
+    for th, atom in added.items():
+        if th in held:
+            if held[th] != atom and held[th] not in deleted:
+                return False
+            continue
+        for pred, pattern in candidate:
+            if -1 in pattern:
+                return False  # a counted part cannot be covered by finitely many deletes
+            other = (pred, tuple(th[p] for p in pattern))
+            if other != atom and other not in deleted and other not in forbidden:
+                return False
+    return True
+
+
+def _verified(task: Task, candidate: _Candidate) -> bool:
+    """Every action keeps the candidate's count at most one (init is checked already)."""
+    return all(_action_ok(task, candidate, a) for a in task.actions)
+
+
+# -- synthesis ------------------------------------------------------------------
+
+
+def _mappings(atom: Atom, theta: tuple[object, ...]) -> Iterator[_Pattern]:
+    """Patterns placing each θ term at one of ``atom``'s positions, <= 1 left over."""
+    extra = len(atom.args) - len(theta)
+    if extra not in (0, 1):
+        return
+    for positions in itertools.permutations(range(len(atom.args)), len(theta)):
+        if all(atom.args[pos] == term for pos, term in zip(positions, theta)):
+            pattern = [-1] * len(atom.args)
+            for j, pos in enumerate(positions):
+                pattern[pos] = j
+            yield tuple(pattern)
+
+
+def _refinements(task: Task, candidate: _Candidate) -> tuple[list[_Candidate], list[_Candidate]]:
+    """(all-at-once, one-at-a-time) refinements for add effects FD would call unbalanced."""
+    patterns = dict(candidate)
+    batches: list[_Candidate] = []
+    singles: list[_Candidate] = []
+    for action in task.actions:
+        for add in action.add_effects:
+            pattern = patterns.get(add.predicate)
+            if pattern is None:
+                continue
+            theta = _theta(pattern, add.args)
+            balanced = any(
+                p.predicate in patterns
+                and _theta(patterns[p.predicate], p.args) == theta
+                and (p == add or p in action.del_effects)
+                for p in (lit.atom for lit in action.preconditions if lit.positive)
+            )
+            if balanced:
+                continue
+            batch = dict(patterns)
+            for delete in action.del_effects:
+                if delete.predicate in patterns:
+                    continue
+                for new in _mappings(delete, theta):
+                    singles.append(_canonical((*candidate, (delete.predicate, new))))
+                    batch.setdefault(delete.predicate, new)
+            if len(batch) > len(patterns) + 1:
+                batches.append(_canonical(batch.items()))
+    return batches, singles
+
+
+def synthesize_invariants(task: Task, max_candidates: int = MAX_CANDIDATES) -> tuple[Invariant, ...]:
+    """The verified, maximal, non-trivial mutex invariants found for ``task``."""
+    queue: deque[_Candidate] = deque()
+    for pred in sorted({a.predicate for act in task.actions for a in act.add_effects}):
+        arity = task.predicates[pred].arity if pred in task.predicates else _arity(task, pred)
+        for counted in (None, *range(arity)):
+            params = iter(range(arity))
+            queue.append(((pred, tuple(-1 if i == counted else next(params) for i in range(arity))),))
+    seen: set[_Candidate] = set(queue)
+    verified: list[_Candidate] = []
+    # Predicates of each verified candidate: a candidate can only embed into one
+    # that has all of its predicates (a cheap test before _embeds).
+    verified_preds: list[frozenset[str]] = []
+    examined = 0
+    init_args = _init_args(task)
+    while queue and examined < max_candidates:
+        candidate = queue.popleft()
+        preds = frozenset(pred for pred, _ in candidate)
+        if any(preds <= vp and _embeds(candidate, v) for v, vp in zip(verified, verified_preds)) \
+                or not _init_ok(init_args, candidate):
+            continue
+        examined += 1
+        trivial = len(candidate) == 1 and -1 not in candidate[0][1]
+        if not trivial and _verified(task, candidate):
+            verified.append(candidate)
+            verified_preds.append(preds)
+        batches, singles = _refinements(task, candidate)
+        for new in reversed(batches):
+            if new not in seen and len(new) <= MAX_PARTS:
+                seen.add(new)
+                queue.appendleft(new)
+        for new in singles:
+            if new not in seen and len(new) <= MAX_PARTS:
+                seen.add(new)
+                queue.append(new)
+    if queue:
+        log.debug("invariant search stopped after %d candidates", examined)
+    maximal = [c for c in verified if not any(c != v and _embeds(c, v) for v in verified)]
+    return tuple(sorted((_to_invariant(c) for c in maximal), key=str))
+
+
+def _arity(task: Task, pred: str) -> int:
+    for action in task.actions:
+        for atom in action.atoms():
+            if atom.predicate == pred:
+                return len(atom.args)
+    return 0
+
+
+# -- goal analysis --------------------------------------------------------------
+
+
+
+
+
+

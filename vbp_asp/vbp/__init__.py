@@ -1,0 +1,1 @@
+"""vbp: TODO docstring."""
