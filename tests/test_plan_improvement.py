@@ -5,7 +5,6 @@ object-restricted weighted A* (vbp_asp.search.improve)."""
 from __future__ import annotations
 
 import pytest
-from clingo import Function, String
 
 from tests.test_solver import replay
 from tests.test_state_search import ROADS, ground
@@ -14,7 +13,7 @@ from vbp_asp.search.improve import RelaxedPlanHeuristic, improve, restricted_act
 from vbp_asp.search.problem import SearchProblem
 from vbp_asp.solver.solve import SolverOptions, solve
 from vbp_asp.task.ground import GroundTask
-from vbp_asp.task.model import GroundAction
+from vbp_asp.task.model import Atom, GroundAction
 
 HEAT = """
 (define (domain heat) (:requirements :strips :typing)
@@ -58,12 +57,12 @@ def test_improve_finds_a_cheaper_plan_below_the_bound_only() -> None:
     assert improve(problem, [0], bound=11, deadline=None) == (10, (0,))
 
 
-def act(*words: str) -> Function:
-    return Function("act", [String(word) for word in words])
+def act(name: str, *args: str) -> GroundAction:
+    return GroundAction(name, args)
 
 
-def fluent(*words: str) -> Function:
-    return Function("f", [String(word) for word in words])
+def fluent(predicate: str, *args: str) -> Atom:
+    return Atom(predicate, args)
 
 
 def test_the_restriction_keeps_actions_over_the_plans_and_the_goals_objects() -> None:

@@ -6,14 +6,13 @@ import multiprocessing
 import random
 import time
 
-from clingo import Function
-
 from vbp_asp.search.alternatives import optimal_actions
 from vbp_asp.search.astar import astar
-from vbp_asp.search.lmcut import lmcut
+from vbp_asp.search.lmcut import lmcut_of
 from vbp_asp.search.problem import SearchProblem, SearchResult, SearchStatus
 from vbp_asp.search.prover import SYNC_STATES, BackgroundSearch, StateSpaceProver
 from vbp_asp.task.ground import GroundTask
+from vbp_asp.task.model import Atom, GroundAction
 
 
 def ground(actions: list[tuple[str, tuple[int, ...], tuple[int, ...], tuple[int, ...],
@@ -22,8 +21,8 @@ def ground(actions: list[tuple[str, tuple[int, ...], tuple[int, ...], tuple[int,
            fluents: int = 8) -> GroundTask:
     """A ground task from (name, pre, npre, add, delete, cost) rows."""
     return GroundTask(
-        fluents=tuple(Function(f"f{i}") for i in range(fluents)),
-        actions=tuple(Function(row[0]) for row in actions),
+        fluents=tuple(Atom(f"f{i}") for i in range(fluents)),
+        actions=tuple(GroundAction(row[0]) for row in actions),
         pre=tuple(row[1] for row in actions), npre=tuple(row[2] for row in actions),
         add=tuple(row[3] for row in actions), delete=tuple(row[4] for row in actions),
         cost=tuple(row[5] for row in actions), init=init, goal=goal,
@@ -48,7 +47,7 @@ def replay(task: GroundTask, plan: tuple[int, ...]) -> tuple[set[int], int]:
 def test_the_cheapest_plan_is_found_not_the_shortest() -> None:
     result = astar(SearchProblem.of(ROADS), max_states=100)
     assert result.status is SearchStatus.OPTIMAL and result.cost == 6
-    assert [str(ROADS.actions[i]) for i in result.plan] == ["ab", "bc", "cd"]
+    assert [ROADS.actions[i].name for i in result.plan] == ["ab", "bc", "cd"]
     state, cost = replay(ROADS, result.plan)
     assert 3 in state and cost == 6
 
@@ -192,7 +191,7 @@ def test_stubborn_sets_keep_the_optimum_on_random_tasks() -> None:
 
 def with_landmarks(task: GroundTask) -> SearchProblem:
     """The task's search problem with LM-cut's landmarks, as mode O builds it."""
-    bound = lmcut(len(task.fluents), task.init, task.goal, task.relaxed())
+    bound = lmcut_of(task)
     return SearchProblem.of(task).with_landmarks(bound.cuts, bound.costs)
 
 
@@ -211,7 +210,7 @@ def test_landmarks_keep_the_optimum_on_random_tasks() -> None:
     rng = random.Random(11)
     for _ in range(400):
         task = random_task(rng, density=0.3, max_actions=9, max_cost=4)
-        if lmcut(len(task.fluents), task.init, task.goal, task.relaxed()).value is None:
+        if lmcut_of(task).value is None:
             continue  # relaxed-unreachable: mode O never searches it
         full = astar(SearchProblem.of(task), 10**5, prune=False)
         for prune in (False, True):
@@ -228,7 +227,7 @@ def test_optimal_actions_are_the_union_of_all_cheapest_plans() -> None:
                    ("direct", (0,), (), (3,), (0,), 10), ("a4", (0,), (), (4,), (0,), 2),
                    ("b4", (4,), (), (3,), (4,), 2)], init=(0,), goal=(3,))
     found = optimal_actions(SearchProblem.of(task), 3, 1000)
-    assert found is not None and {str(task.actions[i]) for i in found} == {"a1", "b1", "a2", "b2"}
+    assert found is not None and {task.actions[i].name for i in found} == {"a1", "b1", "a2", "b2"}
     assert optimal_actions(SearchProblem.of(counter(12)), 2 ** 12 - 1, 100) is None
 
 

@@ -59,7 +59,7 @@ from vbp_asp.asp.grounding import (
     read_ground_task,
 )
 from vbp_asp.asp.symbols import fluent_symbol
-from vbp_asp.search.lmcut import lmcut
+from vbp_asp.search.lmcut import lmcut_of
 from vbp_asp.task.model import Action, Atom, Literal, Pins, Task, is_variable
 
 
@@ -169,7 +169,7 @@ def derived_facts(task: Task, compiled: CompiledTask, mode: str) -> list[Symbol]
     ground = read_ground_task(ctl.symbolic_atoms)
     facts = order_facts(ground) + mutex_facts(task, ground)
     if mode == "O":
-        bound = lmcut(len(ground.fluents), ground.init, ground.goal, ground.relaxed())
+        bound = lmcut_of(ground)
         facts.extend(landmark_facts(ground, bound.cuts))
     return facts
 

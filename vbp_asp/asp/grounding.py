@@ -23,10 +23,11 @@ from collections.abc import Iterable, Sequence
 import clingo
 from clingo import Function, Number, Symbol
 
+from vbp_asp.asp.symbols import action_symbol, atom_of, fluent_symbol, ground_action
 from vbp_asp.search.lmcut import RelaxedAction, relaxed_levels
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.invariants import synthesize_invariants
-from vbp_asp.task.model import Atom, Task
+from vbp_asp.task.model import Task
 
 
 def read_ground_task(atoms: clingo.SymbolicAtoms) -> GroundTask:
@@ -63,8 +64,8 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> GroundTask:
         return tuple(tuple(table[i]) for i in order)
 
     return GroundTask(
-        fluents=tuple(sorted(fluent_ids, key=fluent_ids.__getitem__)),
-        actions=tuple(candidates[i] for i in order), pre=pick(tables["pre"]),
+        fluents=tuple(atom_of(f) for f in sorted(fluent_ids, key=fluent_ids.__getitem__)),
+        actions=tuple(ground_action(candidates[i]) for i in order), pre=pick(tables["pre"]),
         npre=pick(tables["npre"]), add=pick(tables["add"]), delete=pick(tables["del"]),
         cost=tuple(cost[i] for i in order), init=tuple(init), goal=tuple(goal),
         ngoal=tuple(ngoal))
@@ -73,18 +74,19 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> GroundTask:
 def order_facts(task: GroundTask) -> list[Symbol]:
     """``aid(A,I)`` (1-based position), the per-fluent chains first/next/last and
     ``chained(F)`` for every fluent some candidate mentions or changes."""
-    facts = [Function("aid", [act, Number(i)]) for i, act in enumerate(task.actions, start=1)]
+    actions = [action_symbol(action) for action in task.actions]
+    facts = [Function("aid", [act, Number(i)]) for i, act in enumerate(actions, start=1)]
     touching: dict[int, list[int]] = {}
-    for i in range(len(task.actions)):
+    for i in range(len(actions)):
         for fluent in {*task.pre[i], *task.npre[i], *task.add[i], *task.delete[i]}:
             touching.setdefault(fluent, []).append(i)
     for fluent, chain in touching.items():
-        f = task.fluents[fluent]
+        f = fluent_symbol(task.fluents[fluent])
         facts.append(Function("chained", [f]))
-        facts.append(Function("first", [f, task.actions[chain[0]]]))
+        facts.append(Function("first", [f, actions[chain[0]]]))
         for a, b in zip(chain, chain[1:]):
-            facts.append(Function("next", [f, task.actions[a], task.actions[b]]))
-        facts.append(Function("last", [f, task.actions[chain[-1]]]))
+            facts.append(Function("next", [f, actions[a], actions[b]]))
+        facts.append(Function("last", [f, actions[chain[-1]]]))
     return facts
 
 
@@ -99,7 +101,7 @@ def landmark_facts(task: GroundTask, cuts: Iterable[Sequence[int]]) -> list[Symb
         for action in cut:
             disjoint = disjoint and action not in seen
             seen.add(action)
-            facts.append(Function("lm", [Number(number), task.actions[action]]))
+            facts.append(Function("lm", [Number(number), action_symbol(task.actions[action])]))
     if facts and disjoint:
         facts.append(Function("lm_disjoint"))
     return facts
@@ -111,8 +113,7 @@ def mutex_facts(task: Task, ground: GroundTask) -> list[Symbol]:
     reachable state), and ``mutex_exact(G)`` when exactly one always holds: one
     atom of G is true initially and every candidate action that deletes an atom
     of G adds another one (so the count never drops below one)."""
-    atoms = [Atom(f.arguments[0].string, tuple(a.string for a in f.arguments[1:]))
-             for f in ground.fluents]
+    atoms = list(ground.fluents)
     index = {atom: i for i, atom in enumerate(atoms)}
     init = set(ground.init)
     facts: list[Symbol] = []
@@ -122,7 +123,8 @@ def mutex_facts(task: Task, ground: GroundTask) -> list[Symbol]:
             number += 1
             members = {index[atom] for atom in group}
             for fluent in sorted(members):
-                facts.append(Function("mutex", [Number(number), ground.fluents[fluent]]))
+                facts.append(Function("mutex", [Number(number),
+                                                fluent_symbol(ground.fluents[fluent])]))
             if len(members & init) == 1 and all(
                     not members.intersection(dels) or members.intersection(adds)
                     for adds, dels in zip(ground.add, ground.delete)):

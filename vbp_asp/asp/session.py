@@ -24,7 +24,7 @@ from clingo import Function, Number
 
 from vbp_asp.asp.compiler import CompiledTask
 from vbp_asp.asp.grounding import order_facts, read_ground_task
-from vbp_asp.asp.symbols import fluent_symbol, ground_action
+from vbp_asp.asp.symbols import action_symbol, fluent_symbol
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import GroundAction, Literal
 
@@ -70,8 +70,9 @@ class HorizonSession:
         self._size_stats = size_stats
         self.horizon = -1   # the horizon being solved
         self.grounded = -1  # the largest grounded horizon
-        self._costs: dict[clingo.Symbol, int] = {}
-        self._aid: dict[clingo.Symbol, int] = {}
+        self._actions: tuple[GroundAction, ...] = ()  # the candidates in aid order
+        self._costs: tuple[int, ...] = ()
+        self._aid: dict[clingo.Symbol, int] = {}  # candidate symbol -> its aid index
         #: Asked while a shot runs; True interrupts it (mode O: another prover finished).
         self.stop_when: Callable[[], bool] | None = None
         for path in encodings:
@@ -102,8 +103,8 @@ class HorizonSession:
         self.grounded = 0
         self.select(0)
         task = read_ground_task(self._ctl.symbolic_atoms)
-        self._costs = dict(zip(task.actions, task.cost))
-        self._aid = {act: i for i, act in enumerate(task.actions)}
+        self._actions, self._costs = task.actions, task.cost
+        self._aid = {action_symbol(act): i for i, act in enumerate(task.actions)}
         self.add_facts(order_facts(task))
         return task
 
@@ -212,22 +213,23 @@ class HorizonSession:
             return ShotResult(ShotStatus.OPTIMAL, model)
         return ShotResult(ShotStatus.SAT, model)
 
-    def plan_model(self, plan: Sequence[clingo.Symbol]) -> Model:
-        """The model of a plan found outside clingo (candidate action symbols, one
-        per step), without solving: the state-space search's plans are sequences
-        of this session's own candidate actions, and the planner validates every
-        plan on the task. (Having clingo confirm it at its horizon cost 0.05-0.1 s
-        of grounding per kitchen view.) The horizon it implies and the ground size
-        of ``base`` are recorded as if solved."""
+    def plan_model(self, plan: Sequence[int]) -> Model:
+        """The model of a plan found outside clingo (indices into the ground task's
+        candidate actions, one per step), without solving: the state-space
+        search's plans are sequences of this session's own candidate actions, and
+        the planner validates every plan on the task, so clingo need not confirm
+        it (that would ground the plan's horizon: 0.05-0.1 s per kitchen view).
+        The horizon it implies and the ground size of ``base`` are recorded as if
+        solved."""
         if self._size_stats:
             self._stats.horizon = max(self._stats.horizon, len(plan))
             if not self._stats.ground_rules:
                 step = self._ctl.statistics.get("problem", {}).get("lpStep", {})
                 self._stats.ground_rules = int(step.get("rules", 0))
                 self._stats.ground_atoms = len(self._ctl.symbolic_atoms)
-        steps = tuple((ground_action(action),) for action in plan)
+        steps = tuple((self._actions[index],) for index in plan)
         return Model(tuple(step[0] for step in steps), steps,
-                     sum(self._costs[action] for action in plan))
+                     sum(self._costs[index] for index in plan))
 
     def _record_size(self) -> None:
         if not self._size_stats:
@@ -247,9 +249,9 @@ class HorizonSession:
             if symbol.name == "occurs" and len(symbol.arguments) == 2:
                 act, t = symbol.arguments
                 by_step.setdefault(t.number, []).append(act)
-        steps = tuple(tuple(ground_action(a) for a in sorted(by_step[t], key=self._aid.__getitem__))
+        steps = tuple(tuple(self._actions[i] for i in sorted(self._aid[a] for a in by_step[t]))
                       for t in sorted(by_step))
-        cost = sum(self._costs[a] for acts in by_step.values() for a in acts)
+        cost = sum(self._costs[self._aid[a]] for acts in by_step.values() for a in acts)
         return Model(tuple(a for step in steps for a in step), steps, cost)
 
 

@@ -1,16 +1,16 @@
-"""asp.symbols: TODO docstring."""
+"""The boundary between clingo's symbols and the task's terms, in one place.
+
+The compiled program names a ground atom ``(p a b)`` as the fluent
+``f("p","a","b")`` and a ground action ``(a x y)`` as ``act("a","x","y")``,
+every name a clingo string (:mod:`vbp_asp.asp.compiler`). The functions here
+translate in both directions; nothing above ``asp/`` handles a symbol.
+"""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
-import clingo
 from clingo import Function, String, Symbol
 
-from vbp_asp.task.model import (
-    Atom,
-    GroundAction,
-)
+from vbp_asp.task.model import Atom, GroundAction
 
 
 def fluent_symbol(atom: Atom) -> Symbol:
@@ -18,11 +18,18 @@ def fluent_symbol(atom: Atom) -> Symbol:
     return Function("f", [String(atom.predicate), *(String(a) for a in atom.args)])
 
 
-def action_symbol(name: str, args: Sequence[str]) -> Symbol:
+def atom_of(fluent: Symbol) -> Atom:
+    """``f("p","a","b")`` -> ``(p a b)``."""
+    predicate, *args = (argument.string for argument in fluent.arguments)
+    return Atom(predicate, tuple(args))
+
+
+def action_symbol(action: GroundAction) -> Symbol:
     """``(a x y)`` -> ``act("a","x","y")``."""
-    return Function("act", [String(name), *(String(a) for a in args)])
+    return Function("act", [String(action.name), *(String(a) for a in action.args)])
 
 
-def ground_action(act: clingo.Symbol) -> GroundAction:
-    name, *args = (a.string for a in act.arguments)
+def ground_action(act: Symbol) -> GroundAction:
+    """``act("a","x","y")`` -> ``(a x y)``."""
+    name, *args = (argument.string for argument in act.arguments)
     return GroundAction(name, tuple(args))

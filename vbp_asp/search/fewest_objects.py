@@ -22,7 +22,6 @@ from __future__ import annotations
 import heapq
 from collections.abc import Sequence
 
-from vbp_asp.asp.symbols import ground_action
 from vbp_asp.search.alternatives import optimal_actions
 from vbp_asp.search.problem import SearchProblem
 from vbp_asp.task.ground import GroundTask
@@ -44,7 +43,7 @@ def fewest_objects(ground: GroundTask, problem: SearchProblem, cost: int,
     numbers: dict[str, int] = {}
     objects = [0] * len(ground.actions)
     for index in allowed | set(plan):
-        for argument in ground_action(ground.actions[index]).args:
+        for argument in ground.actions[index].args:
             objects[index] |= 1 << numbers.setdefault(argument, len(numbers))
     current = 0
     for index in plan:

@@ -27,7 +27,6 @@ import heapq
 import time
 from collections.abc import Iterable, Sequence
 
-from vbp_asp.asp.symbols import ground_action
 from vbp_asp.search.problem import SearchProblem
 from vbp_asp.search.pruning import members
 from vbp_asp.task.ground import GroundTask
@@ -45,10 +44,10 @@ def restricted_actions(ground: GroundTask, plan: Iterable[GroundAction]) -> list
     """The candidate actions whose arguments all lie in the objects of ``plan``
     and of the goal's atoms."""
     objects = {arg for step in plan for arg in step.args}
-    for fluent in (*ground.goal, *ground.ngoal):  # f("predicate", "object", ...)
-        objects.update(argument.string for argument in ground.fluents[fluent].arguments[1:])
+    for fluent in (*ground.goal, *ground.ngoal):
+        objects.update(ground.fluents[fluent].args)
     return [index for index, action in enumerate(ground.actions)
-            if all(arg in objects for arg in ground_action(action).args)]
+            if all(arg in objects for arg in action.args)]
 
 
 def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,

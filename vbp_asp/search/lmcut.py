@@ -22,6 +22,8 @@ import heapq
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from vbp_asp.task.ground import GroundTask
+
 INFINITY = float("inf")
 
 
@@ -84,6 +86,12 @@ def lmcut(fact_count: int, init: Sequence[int], goal: Sequence[int],
         cuts.append(tuple(sorted(cut)))
         shares.append(least)
     return LmCut(value, tuple(cuts), tuple(shares))
+
+
+def lmcut_of(ground: GroundTask) -> LmCut:
+    """LM-cut of a ground task's delete relaxation (cuts as indices into its actions)."""
+    return lmcut(len(ground.fluents), ground.init, ground.goal,
+                 [RelaxedAction(p, a, c) for p, a, c in zip(ground.pre, ground.add, ground.cost)])
 
 
 def relaxed_levels(fact_count: int, init: Sequence[int],

@@ -337,7 +337,7 @@ class _Search:
         it on the task).
         """
         assert result.cost is not None
-        self._offer(self.session.plan_model([self.ground.actions[i] for i in result.plan]),
+        self._offer(self.session.plan_model(result.plan),
                     len(result.plan))
 
     def _timed_out(self) -> SolveOutcome:

@@ -29,7 +29,6 @@ from __future__ import annotations
 import time
 
 from vbp_asp.asp.session import HorizonSession, Model, ShotStatus
-from vbp_asp.asp.symbols import ground_action
 from vbp_asp.search.astar import astar
 from vbp_asp.search.improve import improve, restricted_actions
 from vbp_asp.search.problem import (
@@ -94,7 +93,7 @@ def settled_small(session: HorizonSession, ground: GroundTask, problem: SearchPr
     if found.status is not SearchStatus.OPTIMAL or found.cost is None \
             or len(found.plan) > max_horizon:
         return None
-    model = session.plan_model([ground.actions[i] for i in found.plan])
+    model = session.plan_model(found.plan)
     emit("plan", len(found.plan), model.cost)
     session.stats.searched_states = found.states
     return SolveOutcome(Status.SOLVED, model.plan, model.cost, optimal=False,
@@ -171,7 +170,7 @@ def _restricted_improvement(task: Task, ground: GroundTask, problem: SearchProbl
         if found is None:
             break
         cost, indices = found
-        best = polished(task, Model(tuple(ground_action(ground.actions[i]) for i in indices),
+        best = polished(task, Model(tuple(ground.actions[i] for i in indices),
                                     (), cost))
         improved = best
     return improved

@@ -29,11 +29,10 @@ from vbp_asp.asp.compiler import CompiledTask, compile_task
 from vbp_asp.asp.encodings import encoding_files
 from vbp_asp.asp.grounding import mutex_facts
 from vbp_asp.asp.session import HorizonSession, SolveStats
-from vbp_asp.asp.symbols import ground_action
 from vbp_asp.errors import OptionError
 from vbp_asp.search.alternatives import optimal_actions
 from vbp_asp.search.fewest_objects import fewest_objects
-from vbp_asp.search.lmcut import lmcut
+from vbp_asp.search.lmcut import lmcut_of
 from vbp_asp.search.problem import SearchProblem
 from vbp_asp.search.prover import StateSpaceProver
 from vbp_asp.solver.optimal import solve_optimal
@@ -83,7 +82,7 @@ def solve(task: Task, mode: str, *, pins: Pins | None = None,
     problem = SearchProblem.of(ground)  # the state-space search's view of the task
     settled = False  # mode S: the state-space search gave the plan (a minimal one)
     if letter == "O":
-        bound = lmcut(len(ground.fluents), ground.init, ground.goal, ground.relaxed())
+        bound = lmcut_of(ground)
         if bound.value is None:
             return SolveOutcome(Status.UNSOLVABLE, stats=stats,
                                 reason="the goal is unreachable even when deletes are "
@@ -120,14 +119,14 @@ def _fewest_objects(session: HorizonSession, ground: GroundTask, problem: Search
     """The outcome with the minimal-cost plan that mentions the fewest objects
     (:func:`vbp_asp.search.fewest_objects.fewest_objects`)."""
     assert outcome.cost is not None
-    index = {ground_action(action): i for i, action in enumerate(ground.actions)}
+    index = {action: i for i, action in enumerate(ground.actions)}
     plan = [index.get(step) for step in outcome.plan]
     if None in plan:
         return outcome  # not a sequence of this session's candidates: nothing to compare
     chosen = fewest_objects(ground, problem, outcome.cost, [i for i in plan if i is not None])
     if chosen is None:
         return outcome
-    model = session.plan_model([ground.actions[i] for i in chosen])
+    model = session.plan_model(chosen)
     return replace(outcome, plan=model.plan)
 
 
@@ -145,7 +144,7 @@ def _alternatives(ground: GroundTask, problem: SearchProblem,
     found = optimal_actions(problem, outcome.cost, ALTERNATIVE_STATES)
     if found is None:
         return ()
-    steps = {ground_action(ground.actions[index]) for index in found} - set(outcome.plan)
+    steps = {ground.actions[index] for index in found} - set(outcome.plan)
     return tuple(sorted(steps, key=str))
 
 

@@ -1,20 +1,33 @@
-"""task.ground: TODO docstring."""
+"""The ground task in its own terms: numbered fluents and candidate actions.
+
+After clingo has grounded a view's ``base`` program (reachability, relevance
+and MODIFY's pins applied), :func:`vbp_asp.asp.grounding.read_ground_task`
+reads it back into a :class:`GroundTask`: every fluent an action or the goal
+mentions is numbered, every candidate action (a :class:`GroundAction`) lists
+the numbers of its preconditions and effects. The state-space searches
+(:mod:`vbp_asp.search`), LM-cut and the proofs work on this form only, so
+they never see a clingo symbol.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from clingo import Symbol
-
-from vbp_asp.search.lmcut import RelaxedAction
+from vbp_asp.task.model import Atom, GroundAction
 
 
 @dataclass(frozen=True)
 class GroundTask:
-    """Candidate actions (in ``aid`` order) over numbered fluents."""
+    """Candidate actions (in ``aid`` order: by relaxed layer) over numbered fluents.
 
-    fluents: tuple[Symbol, ...]
-    actions: tuple[Symbol, ...]
+    ``pre``/``npre``/``add``/``delete`` hold, per action, the numbers of the
+    fluents it requires true / false, adds and deletes; ``cost`` its cost;
+    ``init`` the fluents true initially, ``goal``/``ngoal`` those the goal
+    requires true / false.
+    """
+
+    fluents: tuple[Atom, ...]
+    actions: tuple[GroundAction, ...]
     pre: tuple[tuple[int, ...], ...]
     npre: tuple[tuple[int, ...], ...]
     add: tuple[tuple[int, ...], ...]
@@ -22,8 +35,4 @@ class GroundTask:
     cost: tuple[int, ...]
     init: tuple[int, ...]
     goal: tuple[int, ...]
-    ngoal: tuple[int, ...] = ()  # fluents the goal requires to be false
-
-    def relaxed(self) -> list[RelaxedAction]:
-        """The delete relaxation of the candidate actions."""
-        return [RelaxedAction(p, a, c) for p, a, c in zip(self.pre, self.add, self.cost)]
+    ngoal: tuple[int, ...] = ()
