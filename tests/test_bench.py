@@ -4,6 +4,7 @@ medians, flags, targets, options, and a smoke run on two kitchen goals."""
 from __future__ import annotations
 
 import dataclasses
+import subprocess
 import sys
 import textwrap
 import time
@@ -14,12 +15,14 @@ import pytest
 from vbp_asp.bench.checks import flags, kitchen_targets
 from vbp_asp.bench.meta import parse_options
 from vbp_asp.bench.model import Instance, RunRecord, parse_row, read_records, record_row
+from vbp_asp.bench.run import command, plan_runs
 from vbp_asp.bench.run import main as bench_main
-from vbp_asp.bench.run import plan_runs
 from vbp_asp.bench.runners import RunSettings, find_fd_driver, run_config, view_profile
 from vbp_asp.bench.scale import grow_scene
 from vbp_asp.bench.stats import aggregate, cost_text, profile_text, time_text
 from vbp_asp.bench.suites import ipc_instances
+from vbp_asp.cli import exitcodes
+from vbp_asp.cli.main import main as cli_main
 from vbp_asp.errors import OptionError
 from vbp_asp.pddl.loader import load_task, parse_task
 from vbp_asp.task.model import Atom
@@ -214,6 +217,20 @@ def test_report_only_needs_an_earlier_run(tmp_path: Path) -> None:
 def test_help_returns_zero(capsys: pytest.CaptureFixture[str]) -> None:
     assert bench_main(["--help"]) == 0
     assert "--suite" in capsys.readouterr().out
+
+
+def test_an_option_error_is_one_line_and_exit_30_both_ways(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    """``vbp-asp bench`` and ``python -m vbp_asp.bench`` share :func:`command`."""
+    expected = "error: argument --suite: invalid choice: 'nope'"
+    assert command(["--suite", "nope"]) == exitcodes.INPUT_ERROR == 30
+    assert capsys.readouterr().err.startswith(expected)
+    assert cli_main(["bench", "--suite", "nope"]) == exitcodes.INPUT_ERROR
+    assert capsys.readouterr().err.startswith(expected)
+    run = subprocess.run([sys.executable, "-m", "vbp_asp.bench", "--suite", "nope"],
+                         capture_output=True, text=True, cwd=ROOT, timeout=60)
+    assert run.returncode == exitcodes.INPUT_ERROR
+    assert run.stderr.startswith(expected) and len(run.stderr.splitlines()) == 1
 
 
 def test_ipc_instances_follow_the_reference_table(tmp_path: Path) -> None:

@@ -11,17 +11,16 @@ import re
 import subprocess
 import sys
 
+import clingo
 import pytest
 from clingo import Function, Number, String
 
-from vbp_asp.asp.compiler import (
-    compile_program_text,
-    compile_task,
-    derived_facts,
-    ground_base,
-)
+from vbp_asp.asp.compiler import CompiledTask, compile_task
 from vbp_asp.asp.encodings import encoding_files
+from vbp_asp.asp.grounding import landmark_facts, order_facts, read_ground_task
+from vbp_asp.asp.program_text import program_text
 from vbp_asp.asp.symbols import fluent_symbol
+from vbp_asp.search.lmcut import lmcut_of
 from vbp_asp.pddl.loader import parse_task
 from vbp_asp.solver.solve import SolverOptions, solve
 from vbp_asp.task.model import Atom
@@ -43,6 +42,19 @@ BLOCKS_PROBLEM = """
   (:init (clear a) (clear b) (clear c) (ontable a) (ontable b) (handempty))
   (:goal (and (on a b))))
 """
+
+
+def ground_base(compiled: CompiledTask, mode: str = "O") -> clingo.Control:
+    """A fresh Control with the encodings of ``mode`` and ``compiled``, ``base`` grounded."""
+    ctl = clingo.Control(["--warn=none"])
+    for path in encoding_files(mode):
+        ctl.load(str(path))
+    with ctl.backend() as backend:
+        for symbol in compiled.facts:
+            backend.add_rule([backend.add_atom(symbol)])
+    ctl.add("base", [], compiled.rules)
+    ctl.ground([("base", [])])
+    return ctl
 
 
 def ground(text_task, pins=None, mode: str = "O") -> set[str]:
@@ -223,9 +235,11 @@ def test_every_encoding_opens_with_a_comment_naming_its_predicates() -> None:
         assert "Reads:" in text and "Writes:" in text, path
 
 
-def test_derived_facts_give_the_action_order_and_landmarks() -> None:
-    task = blocks()
-    facts = {str(s) for s in derived_facts(task, compile_task(task), "O")}
+def test_the_facts_derived_after_grounding_give_the_action_order_and_landmarks() -> None:
+    ctl = ground_base(compile_task(blocks()))  # keep it alive while its atoms are read
+    ground_task = read_ground_task(ctl.symbolic_atoms)
+    facts = {str(s) for s in order_facts(ground_task)
+             + landmark_facts(ground_task, lmcut_of(ground_task).cuts)}
     # Ordered by relaxed layer (pickups at 0, stacks at 1), then by symbol.
     assert {'aid(act("pickup","a"),1)', 'aid(act("pickup","b"),2)',
             'aid(act("stack","a","b"),3)', 'lmcut(1)', 'lmcut(2)', 'lm_disjoint'} <= facts
@@ -233,37 +247,24 @@ def test_derived_facts_give_the_action_order_and_landmarks() -> None:
     assert 'next(f("holding","a"),act("pickup","a"),act("stack","a","b"))' in facts
 
 
-# A minimal clingo Application keeps clingo's own main, which runs the incmode
-# loop of ``#include <incmode>`` (pyclingo's ``python -m clingo`` replaces main
-# by "ground base, solve" and so cannot run incremental programs).
-CLINGO_APP = ("import sys\nfrom clingo.application import Application, clingo_main\n"
-              "class App(Application):\n    program_name = 'clingo'\n"
-              "clingo_main(App(), sys.argv[1:])\n")
-
-
-@pytest.mark.parametrize("mode", ["O", "S"])
-def test_the_program_text_runs_with_plain_clingo_and_matches_solve(tmp_path, mode) -> None:
+def test_the_program_text_runs_with_plain_clingo_and_matches_solve(tmp_path) -> None:
     task = blocks()
     view = tmp_path / "view.lp"
-    view.write_text(compile_program_text(task, mode=mode))
-    files = [str(p) for p in encoding_files(mode)]
-    run = subprocess.run([sys.executable, "-c", CLINGO_APP, *files, str(view)],
+    view.write_text(program_text(task, None, "O", horizon=2))
+    run = subprocess.run([sys.executable, "-m", "clingo", str(view)],
                          capture_output=True, text=True, timeout=60)
-    assert "SATISFIABLE" in run.stdout or "OPTIMUM FOUND" in run.stdout, run.stdout + run.stderr
+    assert "OPTIMUM FOUND" in run.stdout, run.stdout + run.stderr
     costs = [int(c) for c in re.findall(r"^Optimization: (\d+)$", run.stdout, re.M)]
     plan = re.findall(r"occurs\(act\(\"(\w+)\"", run.stdout.split("Answer:")[-1])
-    outcome = solve(task, mode, options=SolverOptions(timeout=30))
-    if mode == "O":
-        assert costs[-1] == outcome.cost == 2
-        assert "OPTIMUM FOUND" in run.stdout
+    outcome = solve(task, "O", options=SolverOptions(timeout=30))
+    assert costs[-1] == outcome.cost == 2
     assert sorted(plan) == ["pickup", "stack"]
 
 
-def test_the_program_text_declares_incmode_and_shows_occurs() -> None:
-    text = compile_program_text(blocks(), mode="O", max_horizon=30)
-    assert "#include <incmode>." in text and '#const istop="SAT".' in text
-    assert "#const imax=30." in text
-    assert any("#show occurs/2." in p.read_text() for p in encoding_files("O"))
+def test_the_program_text_sets_the_horizon_and_shows_occurs() -> None:
+    text = program_text(blocks(), None, "O", horizon=30)
+    assert "#const horizon=30." in text and "#program" not in text
+    assert "#show occurs/2." in text
 
 
 def test_aux_types_of_either_lists_cover_exactly_their_members() -> None:

@@ -1,4 +1,4 @@
-"""The mutation fuzzer (vbp_asp.fuzz.run): its verdicts, and a CI-sized run with no failure.
+"""The mutation fuzzer (vbp_asp.fuzz): its verdicts, and a CI-sized run with no failure.
 
 The CI run takes 1200 seeded cases (about 15 s on an idle two-core machine); the long
 run is ``python -m vbp_asp.fuzz --long``.
@@ -12,16 +12,11 @@ from pathlib import Path
 import pytest
 
 from vbp_asp.cli.main import main
-from vbp_asp.fuzz.run import (
-    Case,
-    Run,
-    Target,
-    classify,
-    load_targets,
-    make_case,
-    mutate,
-    run_fuzz,
-)
+from vbp_asp.fuzz.cases import Case, make_case
+from vbp_asp.fuzz.mutations import mutate
+from vbp_asp.fuzz.run import run_fuzz
+from vbp_asp.fuzz.targets import Target, load_targets
+from vbp_asp.fuzz.verdict import Run, classify
 
 CI_CASES = 1200
 KITCHEN = Path(__file__).resolve().parents[1] / "domains" / "kitchen"

@@ -1,12 +1,20 @@
 """vbp-asp: view-based symbolic planning (Hasler, Tanneberg, Gienger) on clingo.
 
-The pipeline, one module per stage: ``pddl`` (text -> ``task.Task``), ``views``
-(YAML -> views), ``filter`` (FILTER), ``modify`` (MODIFY -> pins), ``compiler``
-(task -> ASP), ``solver`` (clingo, modes S/O), ``validate`` (independent
-simulator), ``planner`` (Algorithm 1), with ``api`` and ``cli`` on top.
+The pipeline, one subpackage per stage, imports pointing down only
+(``tests/test_layers.py`` holds the rule):
 
-The public names below are imported lazily, so ``import vbp_asp.task.model`` (or the
-CLI's start-up) does not pay for loading clingo.
+- ``pddl/``: PDDL text and plan files -> the task model (``load_task``);
+- ``task/``: the frozen model, the validator, reachability, invariants and the
+  unsolvability proofs, the ground task;
+- ``vbp/``: views, FILTER, MODIFY, the planner loop over the views (Algorithm 1),
+  the goal catalog;
+- ``solver/``: one task in one mode (``S``, ``O``): which engine runs when;
+- ``asp/``: the task compiled to ASP, the clingo session, the program text for
+  plain clingo; ``search/``: state-space searches on the ground task, LM-cut;
+- ``api`` (below) and ``cli/`` on top; ``bench/`` and ``fuzz/`` are tools.
+
+The public names below are imported lazily, so ``import vbp_asp.task.model`` (or
+the CLI's start-up) does not pay for loading clingo.
 """
 
 from __future__ import annotations

@@ -1,4 +1,10 @@
-"""argtypes: TODO docstring."""
+"""Argument types shared by the command lines (``vbp-asp`` and ``vbp-asp bench``).
+
+Each is an argparse ``type=``: it turns the option's text into a number or
+raises :class:`argparse.ArgumentTypeError`, whose message argparse puts in the
+one-line option error (``error: argument --timeout: expected a positive number
+of seconds, got '-3'``).
+"""
 
 from __future__ import annotations
 
@@ -7,6 +13,7 @@ from collections.abc import Callable
 
 
 def positive_float(text: str) -> float:
+    """An argparse type: a number of seconds > 0."""
     try:
         value = float(text)
     except ValueError:

@@ -10,6 +10,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+#: The exit code of a command stopped by an input error (``vbp-asp``'s
+#: :data:`vbp_asp.cli.exitcodes.INPUT_ERROR`; ``python -m vbp_asp.bench`` too).
+INPUT_ERROR_EXIT = 30
+
 
 @dataclass(frozen=True)
 class SourcePos:

@@ -1,4 +1,17 @@
-"""Reading input files with one clear, positioned error for each way it can fail."""
+"""Files in and out: input read with a positioned error for each way it can fail,
+output written atomically so that nothing is ever half-written.
+
+:func:`read_text` gives the UTF-8 text of an input file (PDDL, views, catalog,
+plan) or raises :class:`~vbp_asp.errors.InputFileError` at the position the
+message is about: ``1:1`` for a missing file, a directory, an unreadable or an
+empty file, the line and column of the first bad byte for text that is not UTF-8.
+
+:func:`write_atomic` writes an output file (plan, program, pins, exported
+problem) to a temporary file next to it, syncs it and renames it into place, so
+the path holds the old file or the whole new one, never a part, even when a
+time limit or a signal stops the run; a failed or interrupted write removes its
+temporary file.
+"""
 
 from __future__ import annotations
 
@@ -38,13 +51,15 @@ def read_text(path: str | os.PathLike[str]) -> str:
 
 
 def write_atomic(path: str | os.PathLike[str], text: str) -> None:
-    """Write ``text`` to ``path`` atomically (raises InputFileError on failure)."""
+    """Write ``text`` to ``path`` atomically (see the module docstring); InputFileError,
+    at ``path:1:1``, if it cannot be written."""
     target = Path(path)
+    where = SourcePos(str(target), 1, 1)
     directory = target.parent if str(target.parent) else Path(".")
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=directory)
     except OSError as exc:
-        raise InputFileError(f"cannot write '{target}': {exc.strerror}", SourcePos(str(target), 1, 1)) from None
+        raise InputFileError(f"cannot write '{target}': {exc.strerror}", where) from None
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as handle:
             handle.write(text)
@@ -53,7 +68,7 @@ def write_atomic(path: str | os.PathLike[str], text: str) -> None:
         os.replace(tmp, target)
     except OSError as exc:
         Path(tmp).unlink(missing_ok=True)
-        raise InputFileError(f"cannot write '{target}': {exc.strerror}", SourcePos(str(target), 1, 1)) from None
+        raise InputFileError(f"cannot write '{target}': {exc.strerror}", where) from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise

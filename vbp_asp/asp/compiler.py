@@ -1,7 +1,7 @@
 """The ASP compiler: a :class:`~vbp_asp.task.model.Task` as facts plus schema rules.
 
 The compiled program is the ``base`` part of the incremental encodings in
-``encodings/`` (see :func:`encoding_files`). Names map to ASP terms as
+``encodings/`` (see :func:`vbp_asp.asp.encodings.encoding_files`). Names map to ASP terms as
 
 - object ``o``            -> the string ``"o"``,
 - fluent ``(p a b)``      -> ``f("p","a","b")``,
@@ -38,8 +38,9 @@ constants, so the restriction prunes grounding; a schema pinned to the empty set
 gets no ``poss`` rule at all.
 
 The solver driver adds more facts once ``base`` is grounded (action order,
-mutex groups, landmarks: :func:`derived_facts`); :func:`compile_program_text`
-bundles everything into one program for plain clingo.
+mutex groups, landmarks: :mod:`vbp_asp.asp.grounding`);
+:func:`vbp_asp.asp.program_text.program_text` writes one view as a program for
+plain clingo.
 """
 
 from __future__ import annotations
@@ -48,18 +49,9 @@ import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
-import clingo
 from clingo import Function, Number, String, Symbol
 
-from vbp_asp.asp.encodings import encoding_files
-from vbp_asp.asp.grounding import (
-    landmark_facts,
-    mutex_facts,
-    order_facts,
-    read_ground_task,
-)
 from vbp_asp.asp.symbols import fluent_symbol
-from vbp_asp.search.lmcut import lmcut_of
 from vbp_asp.task.model import Action, Atom, Literal, Pins, Task, is_variable
 
 
@@ -99,79 +91,6 @@ def compile_task(task: Task, pins: Pins | None = None) -> CompiledTask:
         either_lists.update(p.types for p in action.parameters if len(p.types) > 1)
     facts, false_goals = _facts(task, fluents, either_lists)
     return CompiledTask(tuple(facts), "\n".join(rules) + "\n", tuple(false_goals))
-
-
-def compile_program_text(task: Task, pins: Pins | None = None, mode: str = "O",
-                         max_horizon: int = 200) -> str:
-    """A self-contained program for plain clingo with its built-in incmode.
-
-    ``clingo $(encoding_files(mode)) view.lp`` grows the horizon until the first
-    one with a plan (``istop="SAT"``) and optimizes cost there; for a unit-cost
-    task in mode ``O`` that optimum is the optimal plan cost (with general costs
-    it is the first horizon's optimum only; :func:`vbp_asp.solver.solve` goes on
-    to prove it). Any clingo Application that keeps clingo's own ``main`` runs the
-    incmode loop (the ``clingo`` binary, or a three-line
-    ``clingo.application.Application``); pyclingo's ``python -m clingo`` replaces
-    ``main`` by "ground base, solve" and does not. The facts the driver derives
-    after grounding ``base`` are computed here by grounding ``base`` once.
-    """
-    letter = mode.strip().upper()
-    compiled = compile_task(task, pins)
-    derived = derived_facts(task, compiled, letter)
-    files = " ".join(p.name for p in encoding_files(letter))
-    lines = [
-        f"% vbp-asp program for domain '{task.domain_name}', problem '{task.problem_name}'"
-        f" (mode {letter}).",
-        f"% Run: python -m clingo {files} view.lp   (from the encodings directory)",
-        "#include <incmode>.",
-        '#const istop="SAT".',
-        "#const imin=0.",
-        f"#const imax={max_horizon}.",
-        "",
-        "#program base.",
-    ]
-    if compiled.false_static_goals:
-        failed = ", ".join(str(lit) for lit in compiled.false_static_goals)
-        lines.append(f"% goal literals on static predicates are false: {failed}")
-        lines.append(":- .")
-    lines.extend(f"{symbol}." for symbol in compiled.facts)
-    lines.append("")
-    lines.append(compiled.rules)
-    lines.append("% derived from the grounded base program: action order, landmarks")
-    lines.extend(f"{symbol}." for symbol in derived)
-    return "\n".join(lines) + "\n"
-
-
-def ground_base(compiled: CompiledTask, mode: str) -> clingo.Control:
-    """A fresh Control with the encodings of ``mode``, the compiled facts and rules,
-    and ``base`` grounded (for reading the ground task; the solver keeps its own
-    multi-shot Control, :class:`vbp_asp.asp.session.HorizonSession`)."""
-    ctl = clingo.Control(["--warn=none"])
-    for path in encoding_files(mode):
-        ctl.load(str(path))
-    with ctl.backend() as backend:
-        for symbol in compiled.facts:
-            backend.add_rule([backend.add_atom(symbol)])
-    ctl.add("base", [], compiled.rules)
-    ctl.ground([("base", [])])
-    return ctl
-
-
-def derived_facts(task: Task, compiled: CompiledTask, mode: str) -> list[Symbol]:
-    """The facts the solver driver adds after grounding ``base``: the action order
-    (``aid/2``, ``first/2``, ``next/3``, ``last/2``, ``chained/1``; needed by mode S's
-    exists-step encoding), the ground mutex groups (``mutex/2``, ``mutex_exact/1``;
-    redundant) and, in mode ``O``, the LM-cut landmarks (``lmcut/1``, ``lm/2``,
-    ``lm_disjoint``; redundant). ``compiled`` is ``compile_task(task, pins)``.
-    A self-contained program must hold them."""
-    mode = mode.strip().upper()
-    ctl = ground_base(compiled, mode)  # keep it alive while its atoms are read
-    ground = read_ground_task(ctl.symbolic_atoms)
-    facts = order_facts(ground) + mutex_facts(task, ground)
-    if mode == "O":
-        bound = lmcut_of(ground)
-        facts.extend(landmark_facts(ground, bound.cuts))
-    return facts
 
 
 # -- facts ----------------------------------------------------------------------

@@ -1,12 +1,7 @@
-"""``python -m vbp_asp.bench``: the same as ``vbp-asp bench``."""
+"""``python -m vbp_asp.bench``: the same as ``vbp-asp bench`` (:func:`vbp_asp.bench.run.command`)."""
 
 import sys
 
-from vbp_asp.bench.run import main
-from vbp_asp.errors import VbpError
+from vbp_asp.bench.run import command
 
-try:
-    sys.exit(main(sys.argv[1:]))
-except VbpError as exc:
-    print(exc.render(), file=sys.stderr)
-    sys.exit(30)
+sys.exit(command(sys.argv[1:]))

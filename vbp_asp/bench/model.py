@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import csv
 import dataclasses
-import io
 import os
 from dataclasses import dataclass
 
@@ -157,13 +156,3 @@ def read_records(path: str | os.PathLike[str]) -> list[RunRecord]:
     """Every record of a CSV written by :class:`CsvLog`."""
     with open(path, encoding="utf-8", newline="") as handle:
         return [parse_row(row) for row in csv.DictReader(handle)]
-
-
-def records_csv(records: list[RunRecord]) -> str:
-    """The records as CSV text (header first)."""
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, FIELDS, lineterminator="\n")
-    writer.writeheader()
-    for record in records:
-        writer.writerow(record_row(record))
-    return buffer.getvalue()

@@ -20,9 +20,12 @@ paper's Table II layout, ratios, targets, profiles, IPC and scaling tables),
 PDDL problems, so any planner can rerun them). ``--report-only`` rebuilds the
 report and plots from an existing ``runs.csv``.
 
-Returns 0, or 1 when a correctness flag was raised (an invalid plan, an ``O``
-cost that differs from a proven optimum, a wrong proof of unsolvability).
-Option errors raise :class:`~vbp_asp.errors.OptionError` (exit 30 in the CLI).
+:func:`main` returns 0, or 1 when a correctness flag was raised (an invalid
+plan, an ``O`` cost that differs from a proven optimum, a wrong proof of
+unsolvability), and raises :class:`~vbp_asp.errors.OptionError` for a bad
+option; :func:`command`, behind both ``vbp-asp bench`` and ``python -m
+vbp_asp.bench``, prints an input error as its one line and returns 30
+(:data:`~vbp_asp.errors.INPUT_ERROR_EXIT`).
 """
 
 from __future__ import annotations
@@ -48,7 +51,7 @@ from vbp_asp.bench.report import render
 from vbp_asp.bench.runners import RunSettings, run_config
 from vbp_asp.bench.stats import aggregate, ordered
 from vbp_asp.bench.suites import ipc_instances, kitchen_instances, scaling_instances
-from vbp_asp.errors import OptionError, SourcePos
+from vbp_asp.errors import INPUT_ERROR_EXIT, OptionError, SourcePos, VbpError
 from vbp_asp.pddl.loader import load_task
 from vbp_asp.task.model import Task
 from vbp_asp.vbp.catalog import load_catalog
@@ -187,3 +190,13 @@ def main(argv: Sequence[str]) -> int:
     for flag in found:
         _stderr(f"FLAG: {flag}")
     return 1 if found else 0
+
+
+def command(argv: Sequence[str]) -> int:
+    """``vbp-asp bench ARGS`` and ``python -m vbp_asp.bench ARGS``: the exit code of
+    :func:`main`, or 30 after printing an input error's one line on stderr."""
+    try:
+        return main(argv)
+    except VbpError as exc:
+        print(exc.render(), file=sys.stderr)
+        return INPUT_ERROR_EXIT

@@ -204,10 +204,3 @@ def run_encodings(args: argparse.Namespace) -> int:
     mode = expand_modes(args.mode, 1)
     print(" ".join(str(p) for p in encoding_files(mode)))
     return exitcodes.SOLVED
-
-
-def run_bench(args: argparse.Namespace) -> int:
-    """``vbp-asp bench``: see :mod:`vbp_asp.bench.run`."""
-    from vbp_asp.bench.run import main as bench_main
-
-    return bench_main(args.args)

@@ -18,7 +18,8 @@ has not ended the run ``SIGNAL_GRACE`` seconds later, ends it with the same
 message and exit code.
 
 Only for a real process (the console script): in process, e.g. under pytest,
-ending the process would kill the caller, so both are then no-ops. Output files are written atomically (:mod:`vbp_asp.atomic_tmp`), so an
+ending the process would kill the caller, so both are then no-ops. Output
+files are written atomically (:func:`vbp_asp.files.write_atomic`), so an
 expiry leaves no half-written file.
 """
 

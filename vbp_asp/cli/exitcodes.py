@@ -20,16 +20,18 @@ code   meaning
 
 from __future__ import annotations
 
+from vbp_asp.errors import INPUT_ERROR_EXIT
+
 SOLVED = 0
 PLAN_INVALID = 1
 UNSOLVABLE = 10
 FAILED = 11
 TIMEOUT = 20
-INPUT_ERROR = 30
+INPUT_ERROR = INPUT_ERROR_EXIT  # 30, defined with the errors: the bench tool exits with it too
 UNSUPPORTED = 31
 INTERNAL_ERROR = 40
 
-#: Exit code for each result status (see :class:`vbp_asp.plan.Status`).
+#: Exit code for each result status (see :class:`vbp_asp.solver.outcome.Status`).
 BY_STATUS: dict[str, int] = {
     "solved-optimally": SOLVED,
     "solved": SOLVED,

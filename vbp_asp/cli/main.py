@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import json
 import logging
 import os
 import shlex
@@ -34,10 +33,6 @@ class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # type: ignore[override]
         raise OptionError(f"{message} (see 'vbp-asp {self.prog.split()[-1]} --help')"
                           if " " in self.prog else message)
-
-
-
-
 
 
 _positive_int = whole_number(1)
@@ -110,6 +105,7 @@ def build_parser() -> argparse.ArgumentParser:
     cmd = sub.add_parser("encodings", parents=[common], help="print the encoding files (for plain clingo)")
     cmd.add_argument("--mode", default="O", help="O (sequential) or S (parallel)")
 
+    # Listed for --help only: _main hands "bench ARGS" to the benchmark's own parser.
     cmd = sub.add_parser("bench", parents=[common], help="benchmarks side by side with Fast Downward")
     cmd.add_argument("args", nargs=argparse.REMAINDER)
     return parser
@@ -161,14 +157,11 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _bench(argv: list[str]) -> int:
-    """``vbp-asp bench ARGS``: the benchmark has its own option parser."""
-    from vbp_asp.bench.run import main as bench_main
+    """``vbp-asp bench ARGS``: the benchmark has its own option parser and error handling
+    (:func:`vbp_asp.bench.run.command`, also behind ``python -m vbp_asp.bench``)."""
+    from vbp_asp.bench.run import command
 
-    try:
-        return bench_main(argv)
-    except VbpError as exc:
-        print(exc.render(), file=sys.stderr)
-        return exitcodes.INPUT_ERROR
+    return command(argv)
 
 
 #: Internal marker returned by :func:`_main` for an interrupted run.
@@ -197,7 +190,6 @@ def _main(argv: Sequence[str] | None) -> int:
         "compile": commands.run_compile,
         "validate": commands.run_validate,
         "encodings": commands.run_encodings,
-        "bench": commands.run_bench,
     }
     try:
         args.clingo_args = _clingo_args(getattr(args, "clingo", ""))
@@ -212,11 +204,6 @@ def _main(argv: Sequence[str] | None) -> int:
     except KeyboardInterrupt as exc:
         print(interrupted_message(exc.args[0] if exc.args else None), file=sys.stderr)
         return _INTERRUPTED
-    except ValueError as exc:
-        if args.command != "bench":  # bench reports its bad settings as ValueError
-            return _internal_error(exc)
-        print(f"error: {exc}", file=sys.stderr)
-        return exitcodes.INPUT_ERROR
     except Exception as exc:  # a bug: say so, with the traceback to report
         return _internal_error(exc)
 
@@ -234,10 +221,3 @@ def _internal_error(exc: BaseException) -> int:
     print(f"error: internal error: {type(exc).__name__}: {exc} (a bug; please report it)",
           file=sys.stderr)
     return exitcodes.INTERNAL_ERROR
-
-
-def json_dump(data: object) -> str:
-    """JSON text as the CLI prints it."""
-    return json.dumps(data, indent=2, sort_keys=False)
-
-

@@ -1,4 +1,4 @@
-"""The mutations of the fuzzer (:mod:`vbp_asp.fuzz.run`): seeded edits of input files.
+"""The mutations of the fuzzer (:mod:`vbp_asp.fuzz`): seeded edits of input files.
 
 :func:`mutate` applies one to three edits chosen by a ``random.Random``, so a
 seed reproduces them exactly. The edits aim at every stage of reading input:
