@@ -377,10 +377,8 @@ def test_random_tasks_never_violate_verified_invariants_long() -> None:
 
 
 def benchmark_tasks():
-    if not os.path.isdir(BENCHMARKS) or not os.path.exists(
-        os.path.join(os.path.dirname(__file__), "..", "vbp_asp", "loader.py")
-    ):
-        pytest.skip("benchmarks or PDDL loader not available")
+    if not os.path.isdir(BENCHMARKS):
+        pytest.skip("benchmarks not present")
     from vbp_asp.pddl.loader import load_task
 
     for domain in sorted(os.listdir(BENCHMARKS)):

@@ -239,8 +239,6 @@ def test_kitchen_sized_task_matches_brute_force() -> None:
 
 @pytest.mark.skipif(not os.path.isdir(BENCHMARKS), reason="benchmarks not present")
 def test_every_benchmark_goal_atom_is_relaxed_reachable() -> None:
-    if not os.path.exists(os.path.join(os.path.dirname(__file__), "..", "vbp_asp", "loader.py")):
-        pytest.skip("PDDL loader not available")
     from vbp_asp.pddl.loader import load_task
 
     for domain in sorted(os.listdir(BENCHMARKS)):

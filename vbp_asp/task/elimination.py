@@ -12,54 +12,38 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from vbp_asp.task.model import Action, Atom, GroundAction, Task
+from vbp_asp.task.model import GroundAction, Operator, Task
 
 
 def eliminate_actions(task: Task, plan: Sequence[GroundAction]) -> tuple[GroundAction, ...]:
     """A valid subsequence of the valid ``plan`` without removable actions."""
-    schemas = {action.name: action for action in task.actions}
-    current = list(plan)
+    current = [(step, task.action(step.name).bind(step.args)) for step in plan]
     i = 0
     while i < len(current):
-        reduced = _without(task, schemas, current, i)
-        if reduced is not None and _cost(task, schemas, reduced) <= _cost(task, schemas, current):
+        reduced = _without(task, current, i)
+        if reduced is not None and _cost(task, reduced) <= _cost(task, current):
             current = reduced
         else:
             i += 1
-    return tuple(current)
+    return tuple(step for step, _ in current)
 
 
-def _without(task: Task, schemas: dict[str, Action], plan: list[GroundAction],
-             skip: int) -> list[GroundAction] | None:
+def _without(task: Task, plan: list[tuple[GroundAction, Operator]],
+             skip: int) -> list[tuple[GroundAction, Operator]] | None:
     """The plan without step ``skip`` and the later steps that became inapplicable,
     if it still reaches the goal; else None."""
     state = set(task.init)
-    kept: list[GroundAction] = []
-    for index, step in enumerate(plan):
+    kept: list[tuple[GroundAction, Operator]] = []
+    for index, (step, operator) in enumerate(plan):
         if index == skip:
             continue
-        action = schemas[step.name]
-        binding = dict(zip(action.parameter_names, step.args))
         # The prefix before ``skip`` is applicable because the input plan is valid.
-        if index > skip and not _applicable(action, binding, state):
+        if index > skip and not operator.applicable(state):
             continue
-        for atom in action.del_effects:
-            state.discard(atom.substitute(binding))
-        for atom in action.add_effects:
-            state.add(atom.substitute(binding))
-        kept.append(step)
-    if all((lit.atom in state) == lit.positive for lit in task.goal):
-        return kept
-    return None
+        operator.apply(state)
+        kept.append((step, operator))
+    return kept if task.unmet_goal(state) is None else None
 
 
-def _applicable(action: Action, binding: dict[str, str], state: set[Atom]) -> bool:
-    for eq in action.equalities:
-        if (binding.get(eq.left, eq.left) == binding.get(eq.right, eq.right)) != eq.positive:
-            return False
-    return all((lit.atom.substitute(binding) in state) == lit.positive
-               for lit in action.preconditions)
-
-
-def _cost(task: Task, schemas: dict[str, Action], plan: list[GroundAction]) -> int:
-    return sum(task.ground_cost(schemas[step.name], step.args) for step in plan)
+def _cost(task: Task, plan: list[tuple[GroundAction, Operator]]) -> int:
+    return task.plan_cost(step for step, _ in plan)

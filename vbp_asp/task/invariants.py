@@ -1,10 +1,11 @@
-"""Verified mutex invariants and proofs that a goal is unsolvable.
+"""Verified mutex invariants: groups of atoms of which at most one is ever true.
 
 An *invariant* is a group of predicates, each with every invariant parameter
 at one argument position and at most one *counted* position (``*``), read as
 "for every instantiation of the parameters, at most one atom of the group is
 true", e.g. ``at most one of {cold(?x), hot(?x), warm(?x)}`` or, in
 blocksworld, ``at most one of {holding(?x), on(?x, *), ontable(?x)}``.
+The goal refutations that use them are in :mod:`vbp_asp.task.proofs`.
 
 Synthesis follows Helmert's invariant synthesis in the Fast Downward
 translator: start from single fluent predicates and, whenever an action adds
@@ -43,8 +44,10 @@ log = logging.getLogger(__name__)
 COUNTED = "*"
 _NAMES = ("?x", "?y", "?z", "?u", "?v", "?w")
 #: Candidates examined per task before the search stops (verification stays sound).
+#: Safety bounds only: the IPC benchmarks and the kitchen examine at most 82.
 MAX_CANDIDATES = 3000
-#: Largest group considered, and most term partitions checked per action.
+#: Largest group considered, and most term partitions checked per action (there:
+#: at most 5 parts and 5 partitions).
 MAX_PARTS = 16
 MAX_PARTITIONS = 5000
 
@@ -104,8 +107,6 @@ class Invariant:
         for theta in sorted(groups):
             if len(groups[theta]) > 1:
                 yield frozenset(groups[theta])
-
-
 
 
 # -- candidates -----------------------------------------------------------------
@@ -357,8 +358,9 @@ def _refinements(task: Task, candidate: _Candidate) -> tuple[list[_Candidate], l
 def synthesize_invariants(task: Task, max_candidates: int = MAX_CANDIDATES) -> tuple[Invariant, ...]:
     """The verified, maximal, non-trivial mutex invariants found for ``task``."""
     queue: deque[_Candidate] = deque()
-    for pred in sorted({a.predicate for act in task.actions for a in act.add_effects}):
-        arity = task.predicates[pred].arity if pred in task.predicates else _arity(task, pred)
+    added = {a.predicate: len(a.args) for act in task.actions for a in act.add_effects}
+    for pred in sorted(added):
+        arity = task.predicates[pred].arity if pred in task.predicates else added[pred]
         for counted in (None, *range(arity)):
             params = iter(range(arity))
             queue.append(((pred, tuple(-1 if i == counted else next(params) for i in range(arity))),))
@@ -393,20 +395,3 @@ def synthesize_invariants(task: Task, max_candidates: int = MAX_CANDIDATES) -> t
         log.debug("invariant search stopped after %d candidates", examined)
     maximal = [c for c in verified if not any(c != v and _embeds(c, v) for v in verified)]
     return tuple(sorted((_to_invariant(c) for c in maximal), key=str))
-
-
-def _arity(task: Task, pred: str) -> int:
-    for action in task.actions:
-        for atom in action.atoms():
-            if atom.predicate == pred:
-                return len(atom.args)
-    return 0
-
-
-# -- goal analysis --------------------------------------------------------------
-
-
-
-
-
-

@@ -10,11 +10,18 @@ direct parents; the root type is ``object``. Costs: with
 ``(:metric minimize (total-cost))`` an action costs the sum of its
 ``(increase (total-cost) ...)`` terms (0 when it has none); without a metric
 every action costs 1 (unit cost), as in Fast Downward.
+
+The semantics are defined here once, and the validator, action elimination,
+reachability and the unsolvability proofs use them: :meth:`Action.bind` grounds
+a schema into an :class:`Operator`, whose :meth:`~Operator.applicable` and
+:meth:`~Operator.apply` are STRIPS with negative preconditions and equality
+(an atom both deleted and added holds afterwards); :meth:`Task.unmet_goal`
+checks the goal and :meth:`Task.plan_cost` sums the costs of a plan.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Collection, Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -37,7 +44,7 @@ class Atom:
 
     def substitute(self, binding: Mapping[str, str]) -> Atom:
         """This atom with every variable in ``binding`` replaced by its value."""
-        return Atom(self.predicate, tuple(binding.get(a, a) for a in self.args))
+        return Atom(self.predicate, tuple([binding.get(a, a) for a in self.args]))
 
     def __str__(self) -> str:
         return "(" + " ".join((self.predicate, *self.args)) + ")"
@@ -50,6 +57,14 @@ class Literal:
     atom: Atom
     positive: bool = True
 
+    def holds(self, state: Collection[Atom]) -> bool:
+        """True if the atom is in ``state`` (positive) or not in it (negative)."""
+        return (self.atom in state) == self.positive
+
+    def substitute(self, binding: Mapping[str, str]) -> Literal:
+        """This literal with every variable in ``binding`` replaced by its value."""
+        return Literal(self.atom.substitute(binding), self.positive)
+
     def __str__(self) -> str:
         return str(self.atom) if self.positive else f"(not {self.atom})"
 
@@ -61,6 +76,11 @@ class Equality:
     left: str
     right: str
     positive: bool = True
+
+    def holds(self, binding: Mapping[str, str]) -> bool:
+        """True if ``binding`` makes the two terms equal (positive) or distinct (negative)."""
+        same = binding.get(self.left, self.left) == binding.get(self.right, self.right)
+        return same == self.positive
 
     def __str__(self) -> str:
         eq = f"(= {self.left} {self.right})"
@@ -117,6 +137,58 @@ class Action:
         yield from (lit.atom for lit in self.preconditions)
         yield from self.add_effects
         yield from self.del_effects
+
+    def bind(self, args: tuple[str, ...]) -> Operator:
+        """The ground instance with ``args`` for the parameters, in order (types unchecked)."""
+        binding = dict(zip(self.parameter_names, args))
+        return Operator(
+            self,
+            tuple(args),
+            binding,
+            tuple(lit.substitute(binding) for lit in self.preconditions),
+            tuple(atom.substitute(binding) for atom in self.add_effects),
+            tuple(atom.substitute(binding) for atom in self.del_effects),
+        )
+
+
+@dataclass(frozen=True)
+class Operator:
+    """A schema with its parameters bound (by :meth:`Action.bind`): what a plan step does.
+
+    Equal operators have the same schema and arguments; the other fields are
+    derived from them.
+    """
+
+    schema: Action
+    args: tuple[str, ...]
+    binding: Mapping[str, str] = field(compare=False, repr=False)
+    preconditions: tuple[Literal, ...] = field(compare=False, repr=False)
+    add_effects: tuple[Atom, ...] = field(compare=False, repr=False)
+    del_effects: tuple[Atom, ...] = field(compare=False, repr=False)
+
+    def unmet(self, state: Collection[Atom]) -> Equality | Literal | None:
+        """The first violated equality, else the first ground precondition false in
+        ``state``, else None."""
+        for eq in self.schema.equalities:
+            if not eq.holds(self.binding):
+                return eq
+        for lit in self.preconditions:
+            if not lit.holds(state):
+                return lit
+        return None
+
+    def applicable(self, state: Collection[Atom]) -> bool:
+        """True if the equalities hold and every precondition holds in ``state``."""
+        return self.unmet(state) is None
+
+    def apply(self, state: set[Atom]) -> None:
+        """Turn ``state`` into the successor: delete, then add (an atom both deleted
+        and added holds)."""
+        state.difference_update(self.del_effects)
+        state.update(self.add_effects)
+
+    def __str__(self) -> str:
+        return "(" + " ".join((self.schema.name, *self.args)) + ")"
 
 
 @dataclass(frozen=True, order=True)
@@ -198,12 +270,23 @@ class Task:
         """Predicates that no action changes: their truth is fixed by ``init``."""
         return frozenset(self.predicates) - self.fluent_predicates
 
+    @cached_property
+    def _schemas(self) -> dict[str, Action]:
+        schemas: dict[str, Action] = {}
+        for action in self.actions:
+            schemas.setdefault(action.name, action)
+        return schemas
+
     def action(self, name: str) -> Action:
         """The schema called ``name`` (KeyError if there is none)."""
-        for action in self.actions:
-            if action.name == name:
-                return action
-        raise KeyError(name)
+        return self._schemas[name]
+
+    def unmet_goal(self, state: Collection[Atom]) -> Literal | None:
+        """The first goal literal that does not hold in ``state``, None when the goal holds."""
+        for lit in self.goal:
+            if not lit.holds(state):
+                return lit
+        return None
 
     # -- costs -------------------------------------------------------------------
 
@@ -224,6 +307,10 @@ class Task:
             else:
                 total += self.function_values.get(term.function.substitute(binding), 0)
         return total
+
+    def plan_cost(self, plan: Iterable[GroundAction]) -> int:
+        """The sum of :meth:`ground_cost` over the steps (KeyError for an unknown schema)."""
+        return sum(self.ground_cost(self.action(step.name), step.args) for step in plan)
 
 
 #: MODIFY's restriction of the actions offered to a view, as the ASP compiler

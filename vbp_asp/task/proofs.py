@@ -1,4 +1,26 @@
-"""task.proofs: TODO docstring."""
+"""Proofs that no plan reaches the goal, from the task alone.
+
+:func:`analyse_goal` looks for one of these arguments, cheapest first, and
+returns it as an :class:`UnsolvabilityProof` (a reason for people, the goal
+literals involved for programs):
+
+1. the goal contains an atom and its negation;
+2. a goal literal on a static predicate contradicts ``init`` (no action
+   changes a static atom);
+3. two positive goal atoms lie in one ground group of a verified mutex
+   invariant (:mod:`vbp_asp.task.invariants`);
+4. a positive goal atom is outside the delete-relaxed fixpoint
+   (:mod:`vbp_asp.task.reachability`);
+5. a negative goal names an atom true in ``init`` that no relaxed-reachable
+   action deletes.
+
+Each is sound because what it rests on holds in every reachable state: static
+atoms keep their ``init`` truth; an invariant is used only after it is proven
+by induction over ``init`` and every action; the relaxed fixpoint contains
+every reachable atom and every applicable action, so an atom it does not
+reach is never true and an atom no reachable action deletes is never made
+false. None of them is complete: None means "not proven", never "solvable".
+"""
 
 from __future__ import annotations
 
@@ -37,7 +59,7 @@ def analyse_goal(task: Task, invariants: Sequence[Invariant] | None = None) -> U
                 f"goal contains both {lit.atom} and {lit}", (Literal(lit.atom), lit)
             )
     for lit in goal:
-        if lit.atom.predicate in task.static_predicates and (lit.atom in task.init) != lit.positive:
+        if lit.atom.predicate in task.static_predicates and not lit.holds(task.init):
             kind = "goal atom" if lit.positive else "negative goal"
             truth = "false" if lit.positive else "true"
             return UnsolvabilityProof(
@@ -80,9 +102,7 @@ def _deletable(task: Task, actions: Iterable[GroundAction]) -> set[Atom]:
     """Every atom some of the given ground actions deletes."""
     deleted: set[Atom] = set()
     for step in actions:
-        schema = task.action(step.name)
-        binding = dict(zip(schema.parameter_names, step.args))
-        deleted.update(atom.substitute(binding) for atom in schema.del_effects)
+        deleted.update(task.action(step.name).bind(step.args).del_effects)
     return deleted
 
 

@@ -63,6 +63,11 @@ class _Grounder:
             name: {var: frozenset(objs) for var, objs in params.items()}
             for name, params in self.ordered.items()
         }
+        self.static_negative = [
+            tuple(lit for lit in a.preconditions
+                  if not lit.positive and lit.atom.predicate in self.static)
+            for a in task.actions
+        ]
         self.known: set[Atom] = set()
         self.index: dict[tuple[str, tuple[int, ...]], dict[_Args, list[_Args]]] = {}
         self.tables: dict[str, list[tuple[tuple[int, ...], dict[_Args, list[_Args]]]]] = {}
@@ -163,7 +168,7 @@ class _Grounder:
         action = self.task.actions[rule.schema]
         for full in self._join(rule, 0, binding):
             args = tuple(full[p] for p in action.parameter_names)
-            if (rule.schema, args) in self.actions or not self._final_checks(action, full):
+            if (rule.schema, args) in self.actions or not self._final_checks(rule.schema, full):
                 continue
             self.actions.add((rule.schema, args))
             for atom in action.add_effects:
@@ -201,14 +206,14 @@ class _Grounder:
         for value in self.ordered[self.task.actions[rule.schema].name][var]:
             yield from self._free(rule, i + 1, {**binding, var: value})
 
-    def _final_checks(self, action: Action, binding: dict[str, str]) -> bool:
-        for eq in action.equalities:
-            if (binding.get(eq.left, eq.left) == binding.get(eq.right, eq.right)) != eq.positive:
+    def _final_checks(self, number: int, binding: dict[str, str]) -> bool:
+        """The equalities and static negative preconditions of schema ``number`` hold."""
+        for eq in self.task.actions[number].equalities:
+            if not eq.holds(binding):
                 return False
-        for lit in action.preconditions:
-            if not lit.positive and lit.atom.predicate in self.static:
-                if lit.atom.substitute(binding) in self.task.init:
-                    return False
+        for lit in self.static_negative[number]:
+            if not lit.substitute(binding).holds(self.task.init):
+                return False
         return True
 
 

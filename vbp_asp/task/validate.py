@@ -1,18 +1,21 @@
 """The independent plan check: simulate a plan on the full task, step by step.
 
 This module shares no code with the ASP side on purpose: it reads only the
-task model, so a bug in the encodings cannot hide itself here. Semantics
-(STRIPS with negative preconditions, equality and action costs):
+task model, so a bug in the encodings cannot hide itself here. It checks what
+the model leaves to it, that a step names a schema and one existing object per
+parameter, of one of the parameter's types (``either`` lists), and takes the
+rules from the model (:mod:`vbp_asp.task.model`), reporting the first one a
+plan breaks:
 
-- a step names a schema and one object per parameter; each object must exist
-  and belong to one of the parameter's types (``either`` lists);
-- equalities ``(= ?x ?y)`` / ``(not (= ?x ?y))`` must hold for the binding;
-- positive preconditions must be true and negative ones false in the current
-  state (static predicates are true exactly where ``init`` says so);
-- the successor is ``(state - deletes) | adds``: an atom both deleted and
-  added is true afterwards;
-- after the last step every goal literal must hold;
-- the cost is the sum of :meth:`Task.ground_cost` over the steps.
+- the step's operator (:meth:`Action.bind`) is applicable: the first unmet
+  condition (:meth:`Operator.unmet`: equalities, then the preconditions in
+  schema order) is named; static predicates are true exactly where ``init``
+  says so;
+- the successor is :meth:`Operator.apply`: an atom both deleted and added is
+  true afterwards;
+- after the last step the goal holds (:meth:`Task.unmet_goal` names the first
+  literal that does not);
+- the cost is :meth:`Task.plan_cost` of the steps applied.
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from vbp_asp.task.model import Action, Atom, GroundAction, Task
+from vbp_asp.task.model import Atom, Equality, GroundAction, Operator, Task
 
 
 @dataclass(frozen=True)
@@ -45,19 +48,18 @@ class _StepError(Exception):
 def validate_plan(task: Task, plan: Sequence[GroundAction]) -> ValidationReport:
     """Simulate ``plan`` from ``task.init`` and check every step and the goal."""
     state = set(task.init)
-    cost = 0
     for index, step in enumerate(plan, start=1):
         try:
-            action = _check_step(task, step, state)
+            _check_step(task, step, state).apply(state)
         except _StepError as exc:
+            cost = task.plan_cost(plan[: index - 1])
             return ValidationReport(False, cost, f"step {index} {step}: {exc}", index)
-        _apply(action, step.args, state)
-        cost += task.ground_cost(action, step.args)
-    for literal in task.goal:
-        if (literal.atom in state) != literal.positive:
-            return ValidationReport(
-                False, cost, f"goal literal {literal} is not satisfied after {len(plan)} steps"
-            )
+    cost = task.plan_cost(plan)
+    literal = task.unmet_goal(state)
+    if literal is not None:
+        return ValidationReport(
+            False, cost, f"goal literal {literal} is not satisfied after {len(plan)} steps"
+        )
     return ValidationReport(True, cost, f"plan valid: {len(plan)} steps, cost {cost}")
 
 
@@ -70,16 +72,15 @@ def simulate(task: Task, plan: Sequence[GroundAction]) -> list[frozenset[Atom]]:
     states = [frozenset(state)]
     for index, step in enumerate(plan, start=1):
         try:
-            action = _check_step(task, step, state)
+            _check_step(task, step, state).apply(state)
         except _StepError as exc:
             raise ValueError(f"step {index} {step}: {exc}") from None
-        _apply(action, step.args, state)
         states.append(frozenset(state))
     return states
 
 
-def _check_step(task: Task, step: GroundAction, state: set[Atom]) -> Action:
-    """The schema of ``step`` if it is applicable in ``state``; else _StepError."""
+def _check_step(task: Task, step: GroundAction, state: set[Atom]) -> Operator:
+    """The operator of ``step`` if it is applicable in ``state``; else _StepError."""
     try:
         action = task.action(step.name)
     except KeyError:
@@ -95,24 +96,13 @@ def _check_step(task: Task, step: GroundAction, state: set[Atom]) -> Action:
         if not task.has_type(obj, param.types):
             wanted = param.types[0] if len(param.types) == 1 else "(either " + " ".join(param.types) + ")"
             raise _StepError(f"object '{obj}' is not of type {wanted} (parameter {param.name})")
-    binding = dict(zip(action.parameter_names, step.args))
-    for eq in action.equalities:
-        same = binding.get(eq.left, eq.left) == binding.get(eq.right, eq.right)
-        if same != eq.positive:
-            raise _StepError(f"equality {eq} is violated")
-    for literal in action.preconditions:
-        atom = literal.atom.substitute(binding)
-        if literal.positive and atom not in state:
+    operator = action.bind(step.args)
+    unmet = operator.unmet(state)
+    if isinstance(unmet, Equality):
+        raise _StepError(f"equality {unmet} is violated")
+    if unmet is not None:
+        atom = unmet.atom
+        if unmet.positive:
             raise _StepError(f"precondition {atom} is false")
-        if not literal.positive and atom in state:
-            raise _StepError(f"negative precondition (not {atom}) is violated: {atom} is true")
-    return action
-
-
-def _apply(action: Action, args: tuple[str, ...], state: set[Atom]) -> None:
-    """Delete, then add (so an atom both deleted and added stays true)."""
-    binding = dict(zip(action.parameter_names, args))
-    for atom in action.del_effects:
-        state.discard(atom.substitute(binding))
-    for atom in action.add_effects:
-        state.add(atom.substitute(binding))
+        raise _StepError(f"negative precondition (not {atom}) is violated: {atom} is true")
+    return operator
