@@ -13,7 +13,7 @@ import pytest
 
 from vbp_asp.errors import OptionError
 from vbp_asp.pddl.loader import load_task, parse_task
-from vbp_asp.solver.outcome import Status
+from vbp_asp.solver.outcome import Status, Stop
 from vbp_asp.solver.solve import SolverEvent, SolverOptions, solve
 from vbp_asp.task.model import GroundAction, Task
 
@@ -153,9 +153,10 @@ def seesaw() -> Task:
 def test_no_plan_up_to_the_horizon_is_a_timeout_not_unsolvable() -> None:
     task = seesaw()
     for mode in "OS":  # without the state-space search, which proves it unsolvable (below)
-        outcome = solve(task, mode, options=SolverOptions(max_horizon=5, o_state_limit=0))
+        outcome = solve(task, mode, options=SolverOptions(max_horizon=5, state_limit=0))
         assert outcome.status is Status.TIMEOUT
         assert outcome.reason == "no plan up to horizon 5"
+        assert outcome.stopped is Stop.HORIZON_CAP
 
 
 def test_an_exhausted_state_space_proves_unsolvable() -> None:
@@ -194,7 +195,7 @@ ZERO_PROBLEM = """
 def test_zero_cost_actions_get_a_global_proof_from_the_relaxation() -> None:
     task = parse_task(ZERO, ZERO_PROBLEM)
     # Without the state-space search (which settles this task first, see below).
-    outcome = solve(task, "O", options=SolverOptions(timeout=60, o_state_limit=0))
+    outcome = solve(task, "O", options=SolverOptions(timeout=60, state_limit=0))
     # sail, (back), sail again: two cars, one place on the ferry: 3 sails = 12.
     assert outcome.cost == replay(task, outcome.plan) == 12
     assert outcome.status is Status.SOLVED_OPTIMALLY, outcome.proof
@@ -234,7 +235,7 @@ def test_events_stats_and_determinism() -> None:
     again = solve(task, "O")
     assert again.plan == first.plan
     clingo_events: list[SolverEvent] = []
-    by_clingo = solve(task, "O", options=SolverOptions(o_state_limit=0),
+    by_clingo = solve(task, "O", options=SolverOptions(state_limit=0),
                       on_event=clingo_events.append)
     assert {e.kind for e in clingo_events} >= {"horizon", "plan"}
     assert by_clingo.cost == 6 and by_clingo.stats.shots >= 1
@@ -263,6 +264,7 @@ def test_the_timeout_is_honoured() -> None:
     if outcome.status is Status.SOLVED:
         assert replay(task, outcome.plan) == outcome.cost
         assert "time limit" in outcome.proof
+    assert outcome.stopped is Stop.TIME_LIMIT
 
 
 @pytest.mark.parametrize("name,optimum", [("elevators/instance-2", 26),

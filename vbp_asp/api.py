@@ -9,23 +9,26 @@
 
 from __future__ import annotations
 
+from vbp_asp.solver.options import DEFAULTS, SolverOptions
 from vbp_asp.task.model import Task
 from vbp_asp.vbp.planner import PlanOptions, ViewCallback, plan_task
 from vbp_asp.vbp.result import PlanResult
 from vbp_asp.vbp.views import ViewSpec
 
+_RUN = PlanOptions()  # the run's defaults (modes, timeout)
+
 
 def plan(
     task: Task,
     views: ViewSpec | None = None,
-    modes: str = "S",
-    timeout: float | None = None,
+    modes: str = _RUN.modes,
+    timeout: float | None = _RUN.timeout,
     *,
-    max_horizon: int = 200,
-    seed: int = 0,
-    clingo_args: tuple[str, ...] = (),
-    state_limit: int = 1_500_000,
-    pin_alternatives: bool = False,
+    max_horizon: int = DEFAULTS.max_horizon,
+    seed: int = DEFAULTS.seed,
+    clingo_args: tuple[str, ...] = DEFAULTS.clingo_args,
+    state_limit: int = DEFAULTS.state_limit,
+    pin_alternatives: bool = DEFAULTS.pin_alternatives,
     on_view: ViewCallback | None = None,
 ) -> PlanResult:
     """Plan ``task`` with the given views (None: one view with every predicate).
@@ -38,7 +41,7 @@ def plan(
     is called with each view's record as soon as that view is solved, so an
     interactive caller sees the abstract plan first.
     """
-    options = PlanOptions(modes=modes, timeout=timeout, max_horizon=max_horizon,
-                          seed=seed, clingo_args=tuple(clingo_args), state_limit=state_limit,
-                          pin_alternatives=pin_alternatives)
-    return plan_task(task, views, options, on_view=on_view)
+    solver = SolverOptions(max_horizon=max_horizon, seed=seed, clingo_args=tuple(clingo_args),
+                           state_limit=state_limit, pin_alternatives=pin_alternatives)
+    return plan_task(task, views, PlanOptions(modes=modes, timeout=timeout, solver=solver),
+                     on_view=on_view)

@@ -8,6 +8,10 @@ then extends the horizon shot by shot (``step(t)`` and ``check(t)``). Only
 switched off, so any grounded horizon can be solved (again) at any time. Each
 :meth:`HorizonSession.solve` runs clingo asynchronously so that a time limit
 can interrupt it; the best model seen so far survives an interruption.
+
+Small named methods add what the solver derives once ``base`` is grounded
+(mutex groups, landmarks, the ordering switches of ``sequential_order.lp``),
+so that nothing above ``asp/`` handles a clingo symbol.
 """
 
 from __future__ import annotations
@@ -23,10 +27,10 @@ import clingo
 from clingo import Function, Number
 
 from vbp_asp.asp.compiler import CompiledTask
-from vbp_asp.asp.grounding import order_facts, read_ground_task
+from vbp_asp.asp.grounding import landmark_facts, mutex_facts, order_facts, read_ground_task
 from vbp_asp.asp.symbols import action_symbol, fluent_symbol
 from vbp_asp.task.ground import GroundTask
-from vbp_asp.task.model import GroundAction, Literal
+from vbp_asp.task.model import GroundAction, Literal, Task
 
 log = logging.getLogger(__name__)
 
@@ -91,9 +95,21 @@ class HorizonSession:
             for symbol in facts:
                 backend.add_rule([backend.add_atom(symbol)])
 
-    def set_external(self, symbol: clingo.Symbol, value: bool) -> None:
-        """Assign an external atom of the encodings (e.g. ``order_on``)."""
-        self._ctl.assign_external(symbol, value)
+    def add_mutexes(self, mutexes: Mutexes) -> None:
+        """Add the verified mutex groups (``mutex.lp`` reads them as redundant constraints)."""
+        self.add_facts(mutexes.facts())
+
+    def add_landmarks(self, ground: GroundTask, cuts: Iterable[Sequence[int]]) -> None:
+        """Add LM-cut's cuts (indices into ``ground.actions``) as landmarks (``landmarks.lp``)."""
+        self.add_facts(landmark_facts(ground, cuts))
+
+    def use_pairwise_ordering(self) -> None:
+        """``sequential_order.lp`` with one constraint per pair of actions (``order_pairs``)."""
+        self.add_facts([Function("order_pairs")])
+
+    def switch_ordering_on(self) -> None:
+        """Break the ordering symmetry of independent neighbours (``order_on``)."""
+        self._ctl.assign_external(Function("order_on"), True)
 
     # -- grounding ----------------------------------------------------------------
 
@@ -255,6 +271,20 @@ class HorizonSession:
         return Model(tuple(a for step in steps for a in step), steps, cost)
 
 
+class Mutexes:
+    """The ground mutex groups of a task's verified invariants as facts
+    (:func:`vbp_asp.asp.grounding.mutex_facts`), computed on first use and then
+    shared by every session of the task: a task the state-space search settles
+    at once never needs them, and their synthesis takes ~0.05 s per kitchen view."""
+
+    def __init__(self, task: Task, ground: GroundTask) -> None:
+        self._task, self._ground = task, ground
+        self._facts: list[clingo.Symbol] | None = None
+
+    def facts(self) -> list[clingo.Symbol]:
+        if self._facts is None:
+            self._facts = mutex_facts(self._task, self._ground)
+        return self._facts
 
 
 def _log_clingo(code: clingo.MessageCode, message: str) -> None:

@@ -180,7 +180,7 @@ def _run_vbp(instance: Instance, config: str, settings: RunSettings,
         elif result.get("cost") != cost:
             status = "invalid"
             fields["note"] = f"vbp-asp reported cost {result.get('cost')}, validator {cost}"
-    elif status == "timeout" and "no plan up to horizon" in fields["note"]:
+    elif status == "timeout" and result.get("stopped") == "horizon-cap":
         status = "capped"
     elif status in ("unsupported", "error"):
         fields["note"] = f"{status}: {fields['note'] or tail(proc.stderr)}"

@@ -20,8 +20,9 @@ from vbp_asp.errors import OptionError, SourcePos
 from vbp_asp.files import read_text, write_atomic
 from vbp_asp.pddl.loader import load_task
 from vbp_asp.pddl.planfile import format_plan, parse_plan_positions
-from vbp_asp.solver.outcome import Status
-from vbp_asp.solver.solve import SolverOptions, solve
+from vbp_asp.solver.options import SolverOptions
+from vbp_asp.solver.outcome import Status, Stop
+from vbp_asp.solver.solve import solve
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.catalog import CatalogRun, export_file_name, load_catalog, run_catalog
 from vbp_asp.vbp.pinfile import offer_to_json, read_offer
@@ -37,9 +38,12 @@ from vbp_asp.vbp.views import load_views, single_view
 
 
 def _plan_options(args: argparse.Namespace) -> PlanOptions:
-    return PlanOptions(modes=args.modes, timeout=args.timeout, max_horizon=args.max_horizon,
-                       seed=args.seed, clingo_args=args.clingo_args,
-                       state_limit=args.state_limit, pin_alternatives=args.pin_alternatives)
+    """The run's options from the parsed arguments (whose defaults are
+    :data:`vbp_asp.solver.options.DEFAULTS`)."""
+    solver = SolverOptions(max_horizon=args.max_horizon, seed=args.seed,
+                           clingo_args=args.clingo_args, state_limit=args.state_limit,
+                           pin_alternatives=args.pin_alternatives)
+    return PlanOptions(modes=args.modes, timeout=args.timeout, solver=solver)
 
 
 def _err(text: str) -> None:
@@ -60,7 +64,7 @@ def run_plan(args: argparse.Namespace) -> int:
         reason = (f"the time limit of {args.timeout:g}s ran out in view {len(records) + 1} "
                   f"while clingo was grounding (grounding cannot be interrupted)")
         result = PlanResult(Status.TIMEOUT, reason=reason, views=list(records),
-                            seconds=time.monotonic() - started)
+                            seconds=time.monotonic() - started, stopped=Stop.TIME_LIMIT)
         if args.json:
             print(json.dumps(result_json(result), indent=2))
         if not args.quiet:

@@ -23,6 +23,7 @@ from vbp_asp.argtypes import positive_float, whole_number
 from vbp_asp.cli import exitcodes
 from vbp_asp.cli.deadline import interrupted_message, signal_escalation
 from vbp_asp.errors import OptionError, UnsupportedFeatureError, VbpError
+from vbp_asp.solver.options import DEFAULTS
 
 log = logging.getLogger("vbp_asp")
 
@@ -45,12 +46,14 @@ def _add_solver_options(cmd: argparse.ArgumentParser, default_modes: str) -> Non
                           f"one letter for all views (default {default_modes})")
     cmd.add_argument("--timeout", type=positive_float, default=None,
                      help="time limit in seconds for the whole run (per goal for catalog)")
-    cmd.add_argument("--max-horizon", type=_positive_int, default=200,
-                     help="largest horizon (steps) tried per view (default 200)")
-    cmd.add_argument("--seed", type=int, default=0, help="clingo's random seed (default 0)")
-    cmd.add_argument("--state-limit", type=_non_negative_int, default=1_500_000,
+    cmd.add_argument("--max-horizon", type=_positive_int, default=DEFAULTS.max_horizon,
+                     help="largest horizon (steps) tried per view "
+                          f"(default {DEFAULTS.max_horizon})")
+    cmd.add_argument("--seed", type=int, default=DEFAULTS.seed,
+                     help=f"clingo's random seed (default {DEFAULTS.seed})")
+    cmd.add_argument("--state-limit", type=_non_negative_int, default=DEFAULTS.state_limit,
                      help="states mode O's exhaustive search may visit, ~350 bytes each "
-                          "(default 1500000; 0: clingo's horizon proof only)")
+                          f"(default {DEFAULTS.state_limit}; 0: clingo's horizon proof only)")
     cmd.add_argument("--pin-alternatives", action="store_true",
                      help="where a view's cost is minimal and its state space small, MODIFY "
                           "pins the steps of every plan of that cost, not only the plan's")

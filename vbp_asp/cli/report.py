@@ -58,6 +58,7 @@ def result_json(result: PlanResult) -> dict[str, Any]:
         "cost_kind": "unit cost" if result.unit_cost else "general cost",
         "plan": [str(step) for step in result.plan],
         "reason": result.reason,
+        "stopped": None if result.stopped is None else str(result.stopped),
         "seconds": round(result.seconds, 4),
         "views": [view_json(record) for record in result.views],
     }

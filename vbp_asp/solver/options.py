@@ -1,4 +1,10 @@
-"""What the solver modes share: options, progress events, the clock, outcomes."""
+"""The options of one solver call, each default written once (:data:`DEFAULTS`).
+
+The planner (:class:`vbp_asp.vbp.planner.PlanOptions` holds a
+:class:`SolverOptions`), :func:`vbp_asp.plan` and the command line take their
+defaults from here. The module imports nothing but the standard library, so
+the command line can read the defaults without loading clingo.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +13,7 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class SolverOptions:
-    """Options of one :func:`vbp_asp.solver.solve` call.
+    """Options of one :func:`vbp_asp.solver.solve.solve` call.
 
     - ``timeout``: seconds this call may take, measured from the call (None: no
       limit). Solving is interrupted on time; grounding one horizon is not.
@@ -25,7 +31,10 @@ class SolverOptions:
     - ``o_proof_budget``: seconds mode O may spend after it has a plan to prove
       that plan optimal (None: until ``timeout``); when it runs out the best
       plan is returned as ``solved`` with the bound actually proven.
-    - ``o_state_limit``: most states mode O's exhaustive state-space search
+    - ``zero_cost_slack``: with zero-cost actions (no step bound follows from the
+      costs) mode O stops after this many consecutive horizons without a
+      cheaper plan, unless the LM-cut bound proves the plan optimal first.
+    - ``state_limit``: most states the exhaustive state-space search of mode O
       (:mod:`vbp_asp.search.prover`) may generate, about 350 bytes each, in a
       child process (0: no state-space search at all, in mode S neither).
     - ``pin_alternatives``: when the cost found is minimal and the state space
@@ -34,9 +43,15 @@ class SolverOptions:
     - ``refined_later``: a later view refines the plan (MODIFY pins its steps):
       where the cost found is minimal, return the plan of that cost that mentions
       the fewest objects (:mod:`vbp_asp.search.fewest_objects`).
-    - ``zero_cost_slack``: with zero-cost actions (no step bound follows from the
-      costs) mode O stops after this many consecutive horizons without a
-      cheaper plan, unless the LM-cut bound proves the plan optimal first.
+    - ``goal_analysis``: first try the unsolvability proofs on the goal
+      (:func:`vbp_asp.task.proofs.analyse_goal`: contradictory and static goals,
+      goals an invariant makes mutually exclusive, the delete relaxation); on a
+      task without pins they include the solver's own static-goal and
+      relaxed-reachability checks, which are then skipped. The planner sets it
+      on view 1, a relaxation of the task.
+    - ``s_fallback``: mode O under a ``timeout`` is the strategy of
+      :mod:`vbp_asp.solver.fallback`: O gets three quarters of the time and, if
+      it runs out of time without a plan, mode S the rest (the planner sets it).
     """
 
     timeout: float | None = None
@@ -48,16 +63,12 @@ class SolverOptions:
     o_incumbent_after: float = 0.25
     o_proof_budget: float | None = None
     zero_cost_slack: int = 10
-    o_state_limit: int = 1_500_000
+    state_limit: int = 1_500_000
     pin_alternatives: bool = False
     refined_later: bool = False
+    goal_analysis: bool = False
+    s_fallback: bool = False
 
 
-
-
-
-
-
-
-
-
+#: The defaults, for callers that spell options out one by one (the API, the CLI).
+DEFAULTS = SolverOptions()

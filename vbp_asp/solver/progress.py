@@ -1,4 +1,9 @@
-"""solver.progress: TODO docstring."""
+"""Progress and time of one solver call: events for the caller, the clock.
+
+:class:`SolverEvent` is what ``solve(on_event=...)`` receives (also logged at
+debug level); :class:`Clock` is the call's deadline, from which every shot and
+search takes its time limit.
+"""
 
 from __future__ import annotations
 

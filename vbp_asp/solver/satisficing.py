@@ -1,7 +1,11 @@
-"""Mode S: a good plan fast, no optimality claim.
+"""Mode S: a good plan fast, no optimality claim (:func:`solve_s`).
 
-A small task (few hundred reachable states: a view 1, a pinned last view) is
-first settled by state-space search (:func:`settled_small`). Otherwise:
+Which engine runs first: on a task whose state space is small (a view 1, a
+pinned last view: a few hundred reachable states) the state-space search
+(:func:`vbp_asp.search.astar.astar`, :func:`settled_small`) runs first and
+settles it, with the cheapest plan or a proof that none exists, in a few
+hundredths of a second. When it runs out of its state budget, clingo takes
+over (:func:`solve_satisficing`):
 
 The encoding is relaxed exists-step (``exists_step.lp``): the actions of a step
 run in a fixed order and may use each other's effects, so plans need few steps.
@@ -12,16 +16,15 @@ by greedy action elimination (:mod:`vbp_asp.task.elimination`) and minimizes cos
 at that horizon under the bound ``cost < current``, then at the next horizons,
 for at most ``improve_budget`` seconds, scaled down to the time the first
 plan took (at least 0.05 s), or until two horizons in a row bring nothing.
-Last, for at most as long again, weighted A* looks for a cheaper plan over the
-actions on the objects of the plan and the goal (:mod:`vbp_asp.search.improve`):
-cheaper plans that clingo's horizons reach too late (kitchen 0+3, view 2: 18 ->
-16).
+Last, for at most as long again, the search engine comes back: weighted A*
+looks for a cheaper plan over the actions on the objects of the plan and the
+goal (:mod:`vbp_asp.search.improve`), which clingo's horizons reach too late
+(kitchen 0+3, view 2: 18 -> 16).
 
-Measured against a forall-step encoding (any order of a step's actions valid,
-interference forbidden per fluent): on the kitchen views exists-step needs 2-4x
-fewer steps (e.g. 2 instead of 6 for goal 2+5, view 2) and finds the first plan
-3-10x faster, on the IPC regression set it is as fast or faster; the
-forall-step encoding was therefore dropped.
+Exists-step rather than forall-step (any order of a step's actions valid,
+interference forbidden per fluent): on the kitchen views exists-step needs
+2-4x fewer steps (e.g. 2 instead of 6 for goal 2+5, view 2) and finds the
+first plan 3-10x faster; on the IPC regression set it is as fast or faster.
 """
 
 from __future__ import annotations
@@ -37,7 +40,8 @@ from vbp_asp.search.problem import (
     budget,
     unsolvable_reason,
 )
-from vbp_asp.solver.outcome import SolveOutcome, Status, timed_out
+from vbp_asp.solver.outcome import SolveOutcome, Status, Verdict, capped, timed_out
+from vbp_asp.solver.prepare import Prepared
 from vbp_asp.solver.progress import Clock, Emit
 from vbp_asp.task.elimination import eliminate_actions
 from vbp_asp.task.ground import GroundTask
@@ -52,16 +56,9 @@ MAX_OPEN = 3
 #: Cost improvement stops after this many exhausted horizons without a cheaper plan.
 STALE_HORIZONS = 2
 #: Improvement time: IMPROVE_FACTOR x the time to the first plan, at least
-#: IMPROVE_MIN seconds, at most the caller's budget. Measured on the kitchen
-#: catalog (SSS): a floor of 0.1 s instead of 0.25 s gives the same 15 costs at a
-#: median of 0.54 s instead of 0.83 s in-process; on the 34 IPC regression
-#: instances (mode S) two plans get slightly dearer (elevators-1 56 vs 52,
-#: visitall-7 27 vs 26). A factor of 1 instead of 2 (small views settled by
-#: state-space search): the same 15 kitchen costs for SSS and OSO, OSO's median
-#: 0.54 -> 0.49 s in-process; IPC mode S: the same costs but miconic-31 (26 vs 25).
-#: A floor of 0.05 s instead of 0.1 s (after the search-settled views and faster
-#: grounding): the same 15 kitchen costs for SSS and SSO, SSO's median 0.31 ->
-#: 0.27 s in-process; the same 34 IPC costs in mode S.
+#: IMPROVE_MIN seconds, at most the caller's budget: quick tasks get a quick
+#: improvement, since on the kitchen catalog (SSS, SSO) twice the factor or the
+#: floor finds no cheaper plan.
 IMPROVE_FACTOR = 1.0
 IMPROVE_MIN = 0.05
 #: Before any horizon, mode S searches the state space of small tasks up to this
@@ -69,6 +66,22 @@ IMPROVE_MIN = 0.05
 #: a few hundredths of a second (:func:`settled_small`).
 SMALL_TASK_STATES = 5_000
 SMALL_TASK_WORK = 150_000
+
+
+def solve_s(prepared: Prepared) -> Verdict:
+    """Mode S on a prepared task: the state-space search on a small task, else
+    clingo (the module docstring). ``state_limit`` 0 turns the search off."""
+    options = prepared.options
+    small = None if options.state_limit <= 0 else settled_small(
+        prepared.session, prepared.ground, prepared.problem, prepared.clock,
+        options.max_horizon, prepared.emit)
+    if small is not None:
+        return Verdict(small, minimal=True)
+    prepared.session.add_mutexes(prepared.mutexes)
+    outcome = solve_satisficing(prepared.task, prepared.session, prepared.clock,
+                                options.max_horizon, options.s_improve_budget, prepared.emit,
+                                (prepared.ground, prepared.problem))
+    return Verdict(outcome, minimal=False)
 
 
 def settled_small(session: HorizonSession, ground: GroundTask, problem: SearchProblem,
@@ -204,7 +217,7 @@ def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int,
             if shot.status is ShotStatus.UNSAT:
                 refuted = max(refuted, h)
         if refuted >= max_horizon:
-            return SolveOutcome(Status.TIMEOUT, reason=f"no plan up to horizon {refuted}")
+            return capped(refuted)
         still_open = [h for h in open_ if h > refuted]
         open_ = sorted({refuted + 1, *still_open})
         if still_open:

@@ -24,8 +24,9 @@ from dataclasses import dataclass, replace
 
 from vbp_asp.asp.program_text import program_text
 from vbp_asp.errors import OptionError
-from vbp_asp.solver.outcome import SolveOutcome, Status
-from vbp_asp.solver.solve import SolverOptions, solve
+from vbp_asp.solver.options import DEFAULTS, SolverOptions
+from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
+from vbp_asp.solver.solve import solve
 from vbp_asp.task.model import Pins, Task
 from vbp_asp.task.proofs import analyse_goal
 from vbp_asp.task.validate import validate_plan
@@ -44,9 +45,6 @@ from vbp_asp.vbp.views import View, ViewSpec, single_view
 log = logging.getLogger(__name__)
 
 MODE_LETTERS = frozenset("SO")
-
-#: Seconds before the deadline at which a solver call counts as stopped by time.
-_DEADLINE_SLACK = 0.25
 
 #: Called with each view's record as soon as the view is solved.
 ViewCallback = Callable[[ViewResult], None]
@@ -77,16 +75,18 @@ def view_program(task: Task, view: View, offer: ActionOffer | None = None,
 
 @dataclass(frozen=True)
 class PlanOptions:
-    """Options of a whole planning run (all views)."""
+    """Options of a whole planning run (all views).
+
+    ``modes``: one letter per view, or one for all (:func:`expand_modes`);
+    ``timeout``: seconds for the whole run (None: no limit); ``solver``: the
+    options of every view's solver call, of which the planner sets per view
+    ``timeout`` (the time left), ``goal_analysis`` (view 1), ``refined_later``
+    and ``pin_alternatives`` (where a next view reads them) and ``s_fallback``.
+    """
 
     modes: str = "S"
     timeout: float | None = None
-    max_horizon: int = 200
-    seed: int = 0
-    clingo_args: tuple[str, ...] = ()
-    s_improve_budget: float = 2.0
-    state_limit: int = 1_500_000  # mode O's state-space search (SolverOptions.o_state_limit)
-    pin_alternatives: bool = False  # MODIFY pins every minimal-cost plan (SolverOptions)
+    solver: SolverOptions = DEFAULTS
 
 
 def expand_modes(modes: str, view_count: int) -> str:
@@ -128,10 +128,7 @@ def plan_task(
         view_started = time.monotonic()
         program = view_program(task, view, offer, mode)
         filtered, pins = program.filtered, program.pins
-        # Alternatives only matter where a next view reads them.
-        view_options = replace(options, pin_alternatives=options.pin_alternatives
-                               and view.index < len(spec.views))
-        outcome = _solve_view(filtered.task, view, mode, pins, view_options, deadline,
+        outcome = _solve_view(filtered.task, view, mode, pins, options, deadline,
                               refined_later=view.index < len(spec.views))
         record = ViewResult(
             index=view.index,
@@ -158,49 +155,21 @@ def plan_task(
 
 def _solve_view(task: Task, view: View, mode: str, pins: Pins, options: PlanOptions,
                 deadline: float | None, refined_later: bool = False) -> SolveOutcome:
-    """Solve one filtered view; view 1 first tries the cheap unsolvability proofs.
+    """Solve one filtered view in the time left.
 
-    Under a time limit an ``O`` view gets three quarters of the remaining time;
-    if it ends without a plan because time ran out, mode ``S`` gets the rest, so
-    that a view whose proof is too hard still leaves a plan: the result then
-    says that optimality was not proven. (Running S first, as before, cost
-    every O view an extra grounding and search, 0.1-0.3 s on the kitchen
-    views, also where O finished at once.)
+    View 1 is a relaxation of the task, so the solver first tries the goal's
+    unsolvability proofs there (``goal_analysis``): a proof holds for the task.
+    Under a time limit an ``O`` view that runs out of time falls back to mode
+    ``S`` (:mod:`vbp_asp.solver.fallback`).
     """
-    if view.index == 1:
-        proof = analyse_goal(task)
-        if proof is not None:
-            return SolveOutcome(Status.UNSOLVABLE, reason=f"view 1: {proof.reason}")
-    def options_for(timeout: float | None) -> SolverOptions:
-        return _solver_options(options, timeout, refined_later)
-    if mode != "O" or deadline is None:
-        return solve(task, mode, pins=pins, options=options_for(_remaining(deadline)))
-    outcome = solve(task, "O", pins=pins,
-                    options=options_for(0.75 * max(0.0, deadline - time.monotonic())))
-    if outcome.status is not Status.TIMEOUT or deadline - time.monotonic() <= _DEADLINE_SLACK:
-        return outcome
-    if outcome.reason.startswith("no plan up to"):
-        return outcome  # O stopped at the horizon cap, not for time: S would stop there too
-    fallback = solve(task, "S", pins=pins, options=options_for(_remaining(deadline)))
-    if not fallback.status.has_plan:
-        return outcome
-    return replace(fallback, proof=(f"mode O found no plan in time ({outcome.reason}); "
-                                    f"plan from mode S, optimality not proven"),
-                   stats=outcome.stats)
-
-
-def _remaining(deadline: float | None) -> float | None:
-    return None if deadline is None else max(0.0, deadline - time.monotonic())
-
-
-def _solver_options(options: PlanOptions, timeout: float | None,
-                    refined_later: bool) -> SolverOptions:
-    return SolverOptions(timeout=timeout, max_horizon=options.max_horizon, seed=options.seed,
-                         clingo_args=options.clingo_args,
-                         s_improve_budget=options.s_improve_budget,
-                         o_state_limit=options.state_limit,
-                         pin_alternatives=options.pin_alternatives,
-                         refined_later=refined_later)
+    remaining = None if deadline is None else max(0.0, deadline - time.monotonic())
+    outcome = solve(task, mode, pins=pins, options=replace(
+        options.solver, timeout=remaining, goal_analysis=view.index == 1,
+        refined_later=refined_later, s_fallback=True,
+        pin_alternatives=options.solver.pin_alternatives and refined_later))
+    if outcome.goal_proof is not None:
+        return replace(outcome, reason=f"view {view.index}: {outcome.reason}")
+    return outcome
 
 
 def _no_plan(task: Task, view: View, view_count: int, outcome: SolveOutcome,
@@ -221,10 +190,11 @@ def _no_plan(task: Task, view: View, view_count: int, outcome: SolveOutcome,
             status = Status.FAILED
             reason = (f"view {view.index} of {view_count} found no plan under MODIFY's "
                       f"restriction ({outcome.reason}); this is not a proof of unsolvability")
-    elif status is Status.TIMEOUT and view.index > 1 and outcome.reason.startswith("no plan up to"):
+    elif status is Status.TIMEOUT and view.index > 1 and outcome.stopped is Stop.HORIZON_CAP:
         reason = f"view {view.index}: {outcome.reason}"
+    stopped = outcome.stopped if status is Status.TIMEOUT else None
     return PlanResult(status, unit_cost=task.unit_cost, reason=reason, views=records,
-                      seconds=time.monotonic() - started)
+                      seconds=time.monotonic() - started, stopped=stopped)
 
 
 def _final(task: Task, outcome: SolveOutcome, records: list[ViewResult],

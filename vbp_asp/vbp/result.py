@@ -1,15 +1,19 @@
-"""Outcomes of planning as values: statuses, per-view records, the final result.
+"""What a planning run returns: the per-view records and the final result.
 
-Statuses follow SPEC §5. ``failed`` is the paper's known incompleteness (a later
-view found no plan under MODIFY's restriction) and is never a proof;
-``unsolvable`` is only reported with a reason (``PlanResult.reason``).
+:class:`ViewResult` is one view's record (its solver outcome,
+:class:`vbp_asp.solver.outcome.SolveOutcome`, with what FILTER and MODIFY
+did); :class:`PlanResult` is the run's status, validated plan and cost.
+Statuses follow SPEC §5 (:class:`vbp_asp.solver.outcome.Status`). ``failed`` is
+the paper's known incompleteness (a later view found no plan under MODIFY's
+restriction) and is never a proof; ``unsolvable`` is only reported with a
+reason (``PlanResult.reason``).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from vbp_asp.solver.outcome import SolveOutcome, Status
+from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
 from vbp_asp.task.model import GroundAction
 
 
@@ -37,7 +41,11 @@ class ViewResult:
 
 @dataclass
 class PlanResult:
-    """The result of :func:`vbp_asp.plan`: status, validated plan, cost, views."""
+    """The result of :func:`vbp_asp.plan`: status, validated plan, cost, views.
+
+    ``stopped``: for a ``timeout``, the limit that ended the run (the time limit,
+    or the horizon cap of the view without a plan); None otherwise.
+    """
 
     status: Status
     plan: tuple[GroundAction, ...] = ()
@@ -46,3 +54,4 @@ class PlanResult:
     reason: str = ""
     views: list[ViewResult] = field(default_factory=list)
     seconds: float = 0.0
+    stopped: Stop | None = None

@@ -1,0 +1,81 @@
+"""The post-steps of every strategy, in one place: fewest objects, alternatives, validation.
+
+Where the strategy's plan has minimal cost (``Verdict.minimal``), a plan that
+a later view refines is replaced by the one of that cost that mentions the
+fewest objects (``refined_later``), and the steps of the other plans of that
+cost are listed (``pin_alternatives``), both from the state-space search of
+the prepared ground task. Last, every plan is checked by the independent
+simulator (:mod:`vbp_asp.task.validate`); a plan that fails the check is an
+internal ``error``. The final outcome is built here, once, with the call's
+statistics.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from vbp_asp.search.alternatives import optimal_actions
+from vbp_asp.search.fewest_objects import fewest_objects
+from vbp_asp.solver.outcome import SolveOutcome, Status, Verdict
+from vbp_asp.solver.prepare import Prepared
+from vbp_asp.solver.progress import log
+from vbp_asp.task.model import GroundAction, Task
+from vbp_asp.task.validate import validate_plan
+
+#: States :func:`_alternatives` may look at (it keeps every edge: ~100 bytes each).
+ALTERNATIVE_STATES = 20_000
+
+
+def finish(prepared: Prepared, verdict: Verdict) -> SolveOutcome:
+    """The call's outcome from its strategy's verdict (see the module docstring)."""
+    outcome, options = verdict.outcome, prepared.options
+    plan, alternatives = outcome.plan, ()
+    if verdict.minimal and outcome.status.has_plan:
+        assert outcome.cost is not None
+        if options.refined_later:
+            plan = _fewest_objects(prepared, outcome.cost, plan)
+        if options.pin_alternatives:
+            alternatives = _alternatives(prepared, outcome.cost, plan)
+    return _checked(prepared.task, replace(outcome, plan=plan, alternatives=alternatives,
+                                           stats=prepared.stats))
+
+
+def _fewest_objects(prepared: Prepared, cost: int,
+                    plan: tuple[GroundAction, ...]) -> tuple[GroundAction, ...]:
+    """The plan of cost ``cost`` (the minimum) that mentions the fewest objects
+    (:func:`vbp_asp.search.fewest_objects.fewest_objects`)."""
+    index = {action: i for i, action in enumerate(prepared.ground.actions)}
+    steps = [index.get(step) for step in plan]
+    if None in steps:
+        return plan  # not a sequence of this session's candidates: nothing to compare
+    chosen = fewest_objects(prepared.ground, prepared.problem, cost,
+                            [i for i in steps if i is not None])
+    if chosen is None:
+        return plan
+    return prepared.session.plan_model(chosen).plan
+
+
+def _alternatives(prepared: Prepared, cost: int,
+                  plan: tuple[GroundAction, ...]) -> tuple[GroundAction, ...]:
+    """The steps of every other plan of cost ``cost`` (the minimum) that ``plan`` lacks."""
+    if not prepared.problem.searchable:
+        return ()
+    found = optimal_actions(prepared.problem, cost, ALTERNATIVE_STATES)
+    if found is None:
+        return ()
+    steps = {prepared.ground.actions[index] for index in found} - set(plan)
+    return tuple(sorted(steps, key=str))
+
+
+def _checked(task: Task, outcome: SolveOutcome) -> SolveOutcome:
+    """Validate the outcome's plan with the simulator; an invalid plan is a bug."""
+    if not outcome.status.has_plan:
+        return outcome
+    report = validate_plan(task, outcome.plan)
+    if not report.valid or report.cost != outcome.cost:
+        why = report.message if not report.valid else (
+            f"simulated cost {report.cost} differs from the solver's {outcome.cost}")
+        log.error("internal error: solver plan rejected: %s", why)
+        return SolveOutcome(Status.ERROR, reason=f"internal error: the solver's plan is "
+                                                 f"invalid: {why}", stats=outcome.stats)
+    return outcome

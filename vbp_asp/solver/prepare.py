@@ -1,0 +1,138 @@
+"""Preparation: one task made ready for one mode, or proven unsolvable on the way.
+
+:func:`prepare` compiles the task (:mod:`vbp_asp.asp.compiler`), loads the
+mode's encodings into one multi-shot clingo Control
+(:mod:`vbp_asp.asp.session`), grounds ``base`` once and reads the ground task
+back; it gives a :class:`Prepared` with everything a strategy needs.
+
+The delete-relaxed analysis of the task runs here, once per call, cheapest
+first:
+
+1. with ``SolverOptions.goal_analysis`` the goal's unsolvability proofs
+   (:func:`vbp_asp.task.proofs.analyse_goal`; before anything is compiled);
+2. a goal literal on a static predicate that the initial state falsifies;
+3. a goal literal outside the delete relaxation (read off the grounded
+   ``base``: ``reach/1``, and the deletes of reachable actions);
+4. mode O: LM-cut of the ground task (its bound and landmarks) is infinite.
+
+2 and 3 are part of 1 and are skipped after it on a task without pins. Any
+of them makes the outcome ``unsolvable``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from vbp_asp.asp.compiler import CompiledTask, compile_task
+from vbp_asp.asp.encodings import encoding_files
+from vbp_asp.asp.session import HorizonSession, Mutexes, SolveStats
+from vbp_asp.search.lmcut import LmCut, lmcut_of
+from vbp_asp.search.problem import SearchProblem
+from vbp_asp.solver.options import SolverOptions
+from vbp_asp.solver.outcome import SolveOutcome, Status
+from vbp_asp.solver.progress import Clock, EventCallback, Emit, emitter
+from vbp_asp.task.ground import GroundTask
+from vbp_asp.task.model import Literal, Pins, Task
+from vbp_asp.task.proofs import analyse_goal
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """A task ready for one mode's strategy.
+
+    ``session`` holds the mode's encodings with ``base`` grounded, ``ground`` is
+    its ground task and ``problem`` the state-space search's form of it;
+    ``mutexes`` are computed on first use; ``bound`` is mode O's LM-cut (finite;
+    None in mode S); ``stats`` collects what every session of the call measures.
+    """
+
+    task: Task
+    mode: str
+    compiled: CompiledTask
+    options: SolverOptions
+    clock: Clock
+    emit: Emit
+    stats: SolveStats
+    session: HorizonSession
+    ground: GroundTask
+    problem: SearchProblem
+    mutexes: Mutexes
+    bound: LmCut | None = None
+
+    def side_session(self, kind: str,
+                     extra: tuple[str, ...] = ()) -> tuple[HorizonSession, GroundTask]:
+        """Another Control on the same task with the encodings of ``kind`` (mode O's
+        probe ``"S"``, zero-cost relaxation ``"Z"``, second portfolio member
+        ``"O"``), base grounded, mutexes added; it counts into ``stats`` (time
+        and shots). ``extra`` clingo arguments come before the caller's own."""
+        session = HorizonSession(self.compiled, encoding_files(kind),
+                                 [*extra, *arguments(self.options)], self.stats,
+                                 size_stats=False)
+        ground = session.ground_base()
+        session.add_mutexes(self.mutexes)
+        return session, ground
+
+
+def prepare(task: Task, mode: str, pins: Pins | None, options: SolverOptions,
+            clock: Clock, on_event: EventCallback | None) -> Prepared | SolveOutcome:
+    """``task`` (restricted by ``pins``) ready for ``mode`` ("O" or "S"), or the
+    ``unsolvable`` outcome of the delete-relaxed analysis (module docstring)."""
+    analysed = options.goal_analysis and not pins
+    if options.goal_analysis:
+        proof = analyse_goal(task)
+        if proof is not None:
+            return SolveOutcome(Status.UNSOLVABLE, reason=proof.reason, goal_proof=proof)
+    compiled = compile_task(task, pins)
+    stats = SolveStats()
+    if compiled.false_static_goals and not analysed:
+        literal = compiled.false_static_goals[0]
+        return SolveOutcome(Status.UNSOLVABLE, stats=stats,
+                            reason=f"goal literal {literal} is false initially and its "
+                                   f"predicate is static (no action changes it)")
+    return _ready(task, mode, compiled, options, clock, on_event, stats, check=not analysed)
+
+
+def prepare_again(task: Task, compiled: CompiledTask, mode: str, options: SolverOptions,
+                  clock: Clock, on_event: EventCallback | None) -> Prepared:
+    """A task prepared before (``compiled``, its analysis passed) ready for another
+    mode: a new Control and new statistics, the analysis not repeated."""
+    outcome = _ready(task, mode, compiled, options, clock, on_event, SolveStats(), check=False)
+    assert isinstance(outcome, Prepared)  # the analysis was passed: nothing refutes
+    return outcome
+
+
+def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions,
+           clock: Clock, on_event: EventCallback | None, stats: SolveStats,
+           check: bool) -> Prepared | SolveOutcome:
+    session = HorizonSession(compiled, encoding_files(mode), arguments(options), stats)
+    ground = session.ground_base()
+    if check:
+        unreachable = session.unreachable_goals(task.goal)
+        if unreachable:
+            return SolveOutcome(Status.UNSOLVABLE, stats=stats,
+                                reason=_unreachable_reason(unreachable[0]))
+    bound = None
+    if mode == "O":
+        bound = lmcut_of(ground)
+        if bound.value is None:
+            return SolveOutcome(Status.UNSOLVABLE, stats=stats,
+                                reason="the goal is unreachable even when deletes are "
+                                       "ignored (delete relaxation)")
+    return Prepared(task, mode, compiled, options, clock, emitter(on_event, clock), stats,
+                    session, ground, SearchProblem.of(ground), Mutexes(task, ground), bound)
+
+
+def arguments(options: SolverOptions) -> list[str]:
+    """clingo's arguments: the driver's own, then the caller's ``clingo_args``."""
+    args = [f"--seed={options.seed}"]
+    if options.threads > 1:
+        args.append(f"--parallel-mode={options.threads}")
+    return [*args, *options.clingo_args]
+
+
+def _unreachable_reason(literal: Literal) -> str:
+    if literal.positive:
+        return (f"goal atom {literal.atom} is unreachable even when deletes are ignored "
+                f"(delete relaxation)")
+    return (f"goal literal {literal} cannot hold: {literal.atom} is true initially and no "
+            f"reachable action deletes it")
