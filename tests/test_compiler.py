@@ -247,16 +247,17 @@ def test_the_facts_derived_after_grounding_give_the_action_order_and_landmarks()
     assert 'next(f("holding","a"),act("pickup","a"),act("stack","a","b"))' in facts
 
 
-def test_the_program_text_runs_with_plain_clingo_and_matches_solve(tmp_path) -> None:
+@pytest.mark.parametrize("mode", ["O", "S"])
+def test_the_program_text_runs_with_plain_clingo_and_matches_solve(tmp_path, mode) -> None:
     task = blocks()
     view = tmp_path / "view.lp"
-    view.write_text(program_text(task, None, "O", horizon=2))
+    view.write_text(program_text(task, None, mode, horizon=2))
     run = subprocess.run([sys.executable, "-m", "clingo", str(view)],
                          capture_output=True, text=True, timeout=60)
     assert "OPTIMUM FOUND" in run.stdout, run.stdout + run.stderr
     costs = [int(c) for c in re.findall(r"^Optimization: (\d+)$", run.stdout, re.M)]
     plan = re.findall(r"occurs\(act\(\"(\w+)\"", run.stdout.split("Answer:")[-1])
-    outcome = solve(task, "O", options=SolverOptions(timeout=30))
+    outcome = solve(task, mode, options=SolverOptions(timeout=30))
     assert costs[-1] == outcome.cost == 2
     assert sorted(plan) == ["pickup", "stack"]
 

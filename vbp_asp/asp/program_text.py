@@ -1,10 +1,12 @@
 """The clingo command-line pipeline: one view as a self-contained program.
 
 ``vbp-asp compile`` (and ``plan --keep-programs``) write, for one view, the
-task's facts and schema rules (``compiler.compile_task``), followed by the
-shipped encodings unrolled to a fixed horizon (``fixed_horizon.unroll``),
-so that plain clingo, without vbp-asp's incremental driver, finds the view's
-plan::
+task's facts and schema rules (``compiler.compile_task``), the facts the
+driver adds once ``base`` is grounded (:func:`derived_facts`: the action
+order mode S's encoding reads, the verified mutex groups and, in mode O, the
+LM-cut landmarks), followed by the shipped encodings unrolled to a fixed
+horizon (``fixed_horizon.unroll``), so that plain clingo, without vbp-asp's
+incremental driver, finds the view's plan::
 
     vbp-asp compile domain.pddl problem.pddl -o view.lp
     python -m clingo view.lp            # every clingo option applies
@@ -16,9 +18,14 @@ optimal cost, because horizon h holds every plan of at most h steps.
 
 from __future__ import annotations
 
-from vbp_asp.asp.compiler import compile_task
+from clingo import Symbol
+
+from vbp_asp.asp.compiler import CompiledTask, compile_task
 from vbp_asp.asp.encodings import encoding_files
 from vbp_asp.asp.fixed_horizon import unroll_files
+from vbp_asp.asp.grounding import landmark_facts, order_facts
+from vbp_asp.asp.session import HorizonSession, Mutexes, SolveStats
+from vbp_asp.search.lmcut import lmcut_of
 from vbp_asp.task.model import Pins, Task
 
 
@@ -36,7 +43,22 @@ def program_text(task: Task, pins: Pins | None, mode: str, horizon: int) -> str:
         failed = ", ".join(str(lit) for lit in compiled.false_static_goals)
         lines += [f"% goal literals on static predicates are false: {failed}", "#false."]
     lines += [f"{symbol}." for symbol in compiled.facts]
+    lines += [f"{symbol}." for symbol in derived_facts(task, compiled, letter)]
     lines += ["", compiled.rules]
     encodings = unroll_files(encoding_files(letter))
     encodings = encodings.replace("#const horizon=1.", f"#const horizon={horizon}.", 1)
     return "\n".join(lines) + "\n" + encodings
+
+
+def derived_facts(task: Task, compiled: CompiledTask, letter: str) -> list[Symbol]:
+    """The facts the solver adds to a session once ``base`` is grounded, as the
+    driver computes them: ``aid/2``, ``first/2``, ``next/3``, ``last/2``,
+    ``chained/1`` (the action order), ``mutex/2``, ``mutex_exact/1`` and, in
+    mode O, ``lmcut/1``, ``lm/2``, ``lm_disjoint`` (redundant constraints)."""
+    session = HorizonSession(compiled, encoding_files(letter), [], SolveStats(),
+                             size_stats=False)
+    ground = session.ground_base()
+    facts = order_facts(ground) + Mutexes(task, ground).facts()
+    if letter == "O":
+        facts += landmark_facts(ground, lmcut_of(ground).cuts)
+    return facts
