@@ -1,26 +1,27 @@
-"""Exhaustive search of a ground task's state space: mode O's lower-bound prover.
+"""A* over a ground task's state space: mode O's lower-bound prover.
 
 clingo proves a cost U optimal by refuting "cost < U" over every plan of up to
-floor((U-1)/c_min) steps. On a small ground task with long plans that
-refutation must rule out every ordering of the plan's actions, and it can take
-minutes, although the task has only tens of thousands of reachable states. The
-pinned last view of a view-based run is the typical case (kitchen 1+5, view 3:
-28 candidate actions, 26 steps, 46 000 states; IPC logistics-4: 72 actions, 27
-steps, 93 000 states). Searching the states themselves settles such a task in
-a second.
+floor((U-1)/c_min) steps; on a small ground task with long plans that
+refutation must rule out every ordering of the plan's actions and can take
+minutes, although the task has few reachable states. The pinned last view of
+a view-based run is the typical case: kitchen 1+5, view 3 has 28 candidate
+actions, a 26-step optimum and 46 000 reachable states, which the search
+settles in under a second.
 
-:func:`astar` runs A* over bit-set states of the ground task clingo grounded
-(the same candidate actions: after reachability, relevance and MODIFY's pins),
-with the bound ``c_min * ceil(open goal literals / k)``, where k is the most
-goal literals one action can make true, and, where the problem carries
-LM-cut's landmarks (mode O), the larger path-dependent landmark bound of
-:class:`LandmarkBound`. Both are admissible and states reached more cheaply
-are reopened, so the first goal state taken from the queue is reached at
-minimal cost, also with zero-cost actions; an empty queue proves that no
-reachable state satisfies the goal. Negative action costs are not searched.
-Strong stubborn sets (:class:`vbp_asp.search.pruning.StubbornSets`) prune the
-interleavings of independent actions without losing an optimal plan; they
-shrink kitchen 3+5's last view from 1 020 000 states to 1 751.
+:func:`astar` is :func:`vbp_asp.search.best_first.best_first` on the ground
+task clingo grounded (the same candidate actions: after reachability,
+relevance and MODIFY's pins) with the queue key (f, -g, state): f = g + the
+larger of the goal-count bound ``c_min * ceil(open goal literals / k)`` (k:
+the most goal literals one action makes true) and, where the problem carries
+LM-cut's landmarks (mode O), the path-dependent :class:`LandmarkBound`; of
+equal f, the deepest state first. Both bounds are admissible and states
+reached more cheaply are reopened, so the first goal state taken from the
+queue is reached at minimal cost, also with zero-cost actions; an empty queue
+proves that no reachable state satisfies the goal. Negative action costs are
+not searched. Strong stubborn sets (:class:`vbp_asp.search.pruning.StubbornSets`)
+prune the interleavings of independent actions without losing an optimal
+plan: kitchen 3+5's last view has 1 021 000 states without them, 1 047 with
+them.
 
 The search contributes the minimal cost (a lower bound that is exact) and a
 plan of that cost; :mod:`vbp_asp.solver.optimal` proves clingo's incumbent
@@ -33,27 +34,15 @@ next to clingo. Mode S uses it on small tasks
 
 from __future__ import annotations
 
-import heapq
 import time
 from collections.abc import Callable, Sequence
 
-from vbp_asp.search.problem import SearchProblem, SearchResult, SearchStatus
+from vbp_asp.search.best_first import Candidates, Priority, best_first
+from vbp_asp.search.problem import SearchProblem, SearchResult
 from vbp_asp.search.pruning import StubbornSets, SuccessorIndex, members
 
 #: How many expansions pass between two looks at the clock and the stop request.
 _CHECK_EVERY = 256
-
-
-
-
-
-
-
-
-
-
-
-
 
 
 def astar(problem: SearchProblem, max_states: int, deadline: float | None = None,
@@ -61,75 +50,67 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
     """A* from the initial state; see the module docstring for the bound and
     :class:`vbp_asp.search.pruning.StubbornSets` for the pruning (``prune``)."""
     started = time.monotonic()
-    goal, ngoal = problem.goal, problem.ngoal
     actions = problem.stepping()
-    bound = problem.goal_bound()
-
-    def result(status: SearchStatus, cost: int | None = None,
-               plan: tuple[int, ...] = ()) -> SearchResult:
-        return SearchResult(status, cost, plan, len(best), time.monotonic() - started,
-                            problem.guidance)
-
-    def plan_to(state: int) -> tuple[int, ...]:
-        steps: list[int] = []
-        while state != init:
-            _, state, action, _ = best[state]
-            steps.append(action)
-        return tuple(reversed(steps))
-
-    init = problem.init
     landmarks = LandmarkBound(problem.landmarks, len(actions))
-    hits = landmarks.hits
-    # state -> (cost so far, predecessor on a cheapest known path, action from it,
-    # the landmarks every path found to it has hit)
-    best: dict[int, tuple[int, int, int, int]] = {init: (0, init, -1, 0)}
-    h0 = bound(init)
-    queue: list[tuple[int, int, int]] = [] if h0 is None else [
-        (max(h0, landmarks.left(0)), 0, init)]
-    expansions = 0
+    priority = _priority(problem, landmarks)
+
+    def stop() -> bool:
+        return (deadline is not None and time.monotonic() >= deadline) or should_stop()
+
     successors = SuccessorIndex(actions)
-    pruning = StubbornSets(problem, successors) if prune and problem.actions else None
-    candidates: list[tuple[int, tuple[int, int, int, int, int]]] = []
-    while queue:
-        _, negative_cost, state = heapq.heappop(queue)
-        cost, _, _, hit = best[state]
-        if -negative_cost > cost:
-            continue  # a cheaper path to this state was queued later
-        if goal & state == goal and not ngoal & state:
-            return result(SearchStatus.OPTIMAL, cost, plan_to(state))
-        expansions += 1
-        if len(best) > max_states:
-            return result(SearchStatus.LIMIT)
-        if expansions % _CHECK_EVERY == 0 and (
-                (deadline is not None and time.monotonic() >= deadline) or should_stop()):
-            return result(SearchStatus.STOPPED)
+    found = best_first(problem.init, problem.goal, problem.ngoal,
+                       priority(problem.init, 0, 0), _candidates(problem, successors, prune),
+                       priority, marks=landmarks.hits, max_nodes=max_states, stop=stop,
+                       check_every=_CHECK_EVERY)
+    return SearchResult(found.status, found.cost, found.plan(), len(found.nodes),
+                        time.monotonic() - started, problem.guidance)
+
+
+def _priority(problem: SearchProblem, landmarks: LandmarkBound) -> Priority:
+    """The queue entry (f, -g, state), of equal f the deepest first, with
+    f = g + the larger of :meth:`SearchProblem.goal_bound` and the landmark
+    bound; None where the goal bound says no plan. The goal bound is written
+    out here: this runs for every new state."""
+    goal, ngoal = problem.goal, problem.ngoal
+    c_min, k = problem.goal_count()
+    left = landmarks.left
+
+    def priority(state: int, g: int, hit: int) -> tuple[int, int, int] | None:
+        open_literals = (goal & ~state).bit_count() + (ngoal & state).bit_count()
+        if open_literals == 0:
+            h = 0
+        elif k == 0:
+            return None
+        else:
+            h = c_min * -(-open_literals // k)
+        return (g + max(h, left(hit)), -g, state)
+
+    def goal_count_only(state: int, g: int, _hit: int) -> tuple[int, int, int] | None:
+        open_literals = (goal & ~state).bit_count() + (ngoal & state).bit_count()
+        if open_literals == 0:
+            return (g, -g, state)
+        if k == 0:
+            return None
+        return (g + c_min * -(-open_literals // k), -g, state)
+    return priority if problem.landmarks else goal_count_only
+
+
+def _candidates(problem: SearchProblem, successors: SuccessorIndex, prune: bool) -> Candidates:
+    """The indexed actions of a state, with ``prune`` only those of its stubborn set."""
+    if not prune or not problem.actions:
+        return successors.candidates
+    pruning: StubbornSets | None = StubbornSets(problem, successors)
+
+    def candidates(state: int) -> list[tuple[int, tuple[int, int, int, int, int]]]:
+        nonlocal pruning
         if pruning is not None:
             chosen = pruning.stubborn(state)
-            if chosen is None:
-                pruning = None  # it did not pay: expand everything from now on
-            else:  # T holds many inapplicable actions: filter the few indexed ones
-                candidates = [entry for entry in successors.candidates(state)
-                              if chosen >> entry[0] & 1]
-        for index, (pre, npre, add, keep, action_cost) in (
-                successors.candidates(state) if pruning is None else candidates):
-            if state & pre == pre and not state & npre:
-                successor = (state & keep) | add
-                successor_cost = cost + action_cost
-                successor_hit = hit | hits[index]
-                known = best.get(successor)
-                if known is not None:
-                    successor_hit &= known[3]
-                    if successor_cost >= known[0]:
-                        if successor_hit != known[3]:
-                            best[successor] = (*known[:3], successor_hit)
-                        continue
-                h = bound(successor)
-                if h is None:
-                    continue
-                best[successor] = (successor_cost, state, index, successor_hit)
-                heapq.heappush(queue, (successor_cost + max(h, landmarks.left(successor_hit)),
-                                       -successor_cost, successor))
-    return result(SearchStatus.UNSOLVABLE)
+            if chosen is not None:  # T holds many inapplicable actions: filter the indexed ones
+                return [entry for entry in successors.candidates(state)
+                        if chosen >> entry[0] & 1]
+            pruning = None  # it did not pay: expand everything from now on
+        return successors.candidates(state)
+    return candidates
 
 
 class LandmarkBound:
@@ -170,5 +151,3 @@ class LandmarkBound:
             found = sum(self._shares[number] for number in members(self._all & ~hit))
             self._left[hit] = found
         return found
-
-

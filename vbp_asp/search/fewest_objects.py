@@ -10,19 +10,20 @@ the microwave at 24 (lama-first's cost on the full task).
 :func:`fewest_objects` therefore picks, among the plans of minimal cost, one
 that mentions the fewest distinct objects (Occam's razor for abstract plans).
 It explores only actions that lie on some minimal-cost plan
-(:func:`vbp_asp.search.alternatives.optimal_actions`), with Dijkstra over pairs
-(state, objects used so far) ordered by (cost, number of objects): both grow
-along a path, so the first goal reached minimizes the cost first and then the
-objects. It is meant for small views (view 1); on larger state spaces it gives
-up and the plan stays as it is.
+(:func:`vbp_asp.search.alternatives.optimal_actions`), with
+:func:`vbp_asp.search.best_first.best_first` as Dijkstra over pairs (state,
+objects used so far) ordered by (cost, number of objects, state): cost and
+objects only grow along a path, so the first goal reached minimizes the cost
+first and then the objects. It is meant for small views (view 1); past
+:data:`MAX_NODES` pairs it gives up and the plan stays as it is.
 """
 
 from __future__ import annotations
 
-import heapq
 from collections.abc import Sequence
 
 from vbp_asp.search.alternatives import optimal_actions
+from vbp_asp.search.best_first import best_first
 from vbp_asp.search.problem import SearchProblem
 from vbp_asp.task.ground import GroundTask
 
@@ -58,42 +59,30 @@ def fewest_objects(ground: GroundTask, problem: SearchProblem, cost: int,
 def _search(problem: SearchProblem, allowed: list[int], objects: list[int],
             cost: int) -> tuple[int, tuple[int, ...]] | None:
     """(objects used, plan) of the plan of cost <= ``cost`` over ``allowed`` that
-    is cheapest first and uses the fewest objects second; None past MAX_NODES."""
-    stepping = problem.stepping()
+    is cheapest first and uses the fewest objects second; None past MAX_NODES.
+
+    A node is a pair (state, objects used) as one number: the objects are bits
+    above the task's fluents that each action adds and none deletes."""
     bound = problem.goal_bound()
-    goal, ngoal = problem.goal, problem.ngoal
-    start = (problem.init, 0)
-    parent: dict[tuple[int, int], tuple[tuple[int, int], int] | None] = {start: None}
-    best = {start: (0, 0)}
-    queue = [(0, 0, start)]
-    while queue:
-        g, used_count, node = heapq.heappop(queue)
-        if best[node] < (g, used_count):
-            continue
-        state, used = node
-        if goal & state == goal and not ngoal & state:
-            steps = []
-            link = parent[node]
-            while link is not None:
-                node, action = link
-                steps.append(action)
-                link = parent[node]
-            return used_count, tuple(reversed(steps))
-        for index in allowed:
-            pre, npre, add, keep, action_cost = stepping[index]
-            if state & pre != pre or state & npre:
-                continue
-            successor = (state & keep) | add
-            g_next = g + action_cost
-            h = bound(successor)
-            if h is None or g_next + h > cost:
-                continue
-            following = (successor, used | objects[index])
-            key = (g_next, following[1].bit_count())
-            if key < best.get(following, (cost + 1, 0)):
-                best[following] = key
-                parent[following] = (node, index)
-                if len(best) > MAX_NODES:
-                    return None
-                heapq.heappush(queue, (*key, following))
-    return None
+    width = max(mask.bit_length() for mask in (
+        problem.init, problem.goal, problem.ngoal,
+        *(mask for action in problem.actions for mask in action[:4])))
+    fluents = (1 << width) - 1
+    steps = []
+    for index in allowed:
+        pre, npre, add, delete, action_cost = problem.actions[index]
+        steps.append((index, (pre, npre, add | objects[index] << width, ~delete, action_cost)))
+
+    def priority(node: int, g: int, _label: int) -> tuple[int, ...] | None:
+        h = bound(node)  # the objects' bits are no goal literals
+        if h is None or g + h > cost:
+            return None
+        state = node & fluents  # ties: as the pair (state, objects) orders
+        return (g, (node >> width).bit_count(), state, -g, node)
+
+    start = problem.init
+    found = best_first(start, problem.goal, problem.ngoal, (0, 0, start, 0, start),
+                       lambda _: steps, priority, max_nodes=MAX_NODES, eager_limit=True)
+    if found.goal is None:
+        return None
+    return (found.goal >> width).bit_count(), found.plan()

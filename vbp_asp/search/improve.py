@@ -1,24 +1,23 @@
 """Mode S's object-restricted plan improvement: weighted A* guided by h_FF.
 
-clingo minimizes cost over the plans of one exists-step horizon, then the next.
-Where a cheaper plan is built differently (another container, more steps: it
-first exists at a much larger horizon), that stalls. Kitchen 0+3, view 2 with
-the microwave pinned for both liquids: clingo stays at cost 18 for 40 s at
-horizons 4 and 5. Told to find cost 16 (both liquids heated in the glass),
-it refutes horizon 4, leaves 5-7 open after 30 s each and needs 13 s at 8.
+clingo minimizes cost over the plans of one exists-step horizon, then the
+next. Where a cheaper plan is built differently (another container, more
+steps: it first exists at a much larger horizon), that stalls: kitchen 0+3,
+view 2 with the microwave pinned for both liquids stays at cost 18 through
+horizons 4 and 5, while cost 16 (both liquids heated in the glass) first
+exists at horizon 8.
 
 A cheaper plan seldom needs objects that the current plan and the goal leave
-alone. :func:`improve` therefore searches the sub-task of the candidate actions
-whose arguments all lie in the objects of the incumbent plan and of the goal
-(194 of 1 228 actions there) with weighted A* (f = g + 2 h_FF; Hoffmann & Nebel
-2001; FF's heuristic made cost-aware through h_add's best supporters, as in
-Fast Downward), FF's helpful actions only, and every state with g + h_FF >=
-the incumbent's cost dropped. It finds a 16 after 59 evaluated states
-(0.01 s). Without helpful actions and that pruning it needed 1 483 states
-(0.15 s), and fruitless searches on the other combined goals 1-2 s each.
-The search is incomplete on purpose (restricted, inadmissible pruning,
-bounded): its plans are only taken when cheaper, and mode S claims no
-optimality anyway.
+alone. :func:`improve` therefore searches the sub-task of the candidate
+actions whose arguments all lie in the objects of the incumbent plan and of
+the goal with weighted A* (f = g + 2 h_FF; Hoffmann & Nebel 2001; FF's
+heuristic made cost-aware through h_add's best supporters, as in Fast
+Downward): :func:`vbp_asp.search.best_first.best_first` with the queue key
+(f, g, order of pushing), FF's helpful actions as the successors, and every
+state with g + h_FF >= the incumbent's cost dropped. On that view (194 of
+1 314 actions) it finds the 16 after 59 evaluated states (0.01 s). The search
+is incomplete on purpose (restricted, inadmissible pruning, bounded): its
+plans are only taken when cheaper, and mode S claims no optimality anyway.
 """
 
 from __future__ import annotations
@@ -27,6 +26,7 @@ import heapq
 import time
 from collections.abc import Iterable, Sequence
 
+from vbp_asp.search.best_first import Halt, Step, best_first
 from vbp_asp.search.problem import SearchProblem
 from vbp_asp.search.pruning import members
 from vbp_asp.task.ground import GroundTask
@@ -58,9 +58,11 @@ def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
     Weighted A* on f = g + WEIGHT * h_FF. As in FF, a state's successors come
     from its helpful actions only (those adding a fluent its relaxed plan
     needs; every applicable action where the relaxed plan is empty but negative
-    goal literals are still open), and a state whose g + h_FF reaches ``bound`` is dropped: the search
-    is a quick probe for a cheaper plan, not a proof that none exists. At most
-    MAX_EVALUATIONS states are evaluated.
+    goal literals are still open), and a state whose g + h_FF reaches ``bound``
+    is dropped: the search is a quick probe for a cheaper plan, not a proof
+    that none exists. At most
+    MAX_EVALUATIONS states are evaluated; the clock is read every
+    ``_CHECK_EVERY`` evaluations, which are what costs time here.
     """
     if not problem.searchable or not allowed:
         return None
@@ -70,46 +72,38 @@ def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
         actions.append((index, (pre, npre, add, ~delete, cost)))
     heuristic = RelaxedPlanHeuristic(problem, allowed)
     admissible = problem.goal_bound()
-    goal, ngoal = problem.goal, problem.ngoal
     init = problem.init
     estimates = {init: heuristic(init)}  # state -> (h_FF, fluents its relaxed plan needs)
     if estimates[init] is None:
         return None
-    best: dict[int, tuple[int, int, int]] = {init: (0, init, -1)}  # g, parent, action
-    queue = [(0, 0, 0, init)]
-    pushed = 0
-    while queue:
-        _, g, _, state = heapq.heappop(queue)
-        if best[state][0] < g:
-            continue
-        if goal & state == goal and not ngoal & state:
-            return g, _path(best, init, state)
+    pushed = 0  # the queue's tie-breaker after (f, g): first pushed, first taken
+
+    def helpful(state: int) -> list[tuple[int, Step]]:
         estimate = estimates[state]
         assert estimate is not None
         needed = estimate[1]  # 0: only negative goal literals are open; try every action
-        for index, (pre, npre, add, keep, cost) in actions:
-            if state & pre != pre or state & npre or (needed and not add & needed):
-                continue
-            successor, g_next = (state & keep) | add, g + cost
-            known = best.get(successor)
-            if known is not None and known[0] <= g_next:
-                continue
-            lower = admissible(successor)
-            if lower is None or g_next + lower >= bound:
-                continue
-            if successor not in estimates:
-                if len(estimates) >= MAX_EVALUATIONS or (
-                        len(estimates) % _CHECK_EVERY == 0 and deadline is not None
-                        and time.monotonic() >= deadline):
-                    return None
-                estimates[successor] = heuristic(successor)
-            estimate = estimates[successor]
-            if estimate is None or g_next + estimate[0] >= bound:
-                continue
-            best[successor] = (g_next, state, index)
-            pushed += 1
-            heapq.heappush(queue, (g_next + WEIGHT * estimate[0], g_next, pushed, successor))
-    return None
+        return [entry for entry in actions if entry[1][2] & needed] if needed else actions
+
+    def priority(state: int, g: int, _label: int) -> tuple[int, ...] | None:
+        nonlocal pushed
+        lower = admissible(state)
+        if lower is None or g + lower >= bound:
+            return None
+        if state not in estimates:
+            if len(estimates) >= MAX_EVALUATIONS or (
+                    len(estimates) % _CHECK_EVERY == 0 and deadline is not None
+                    and time.monotonic() >= deadline):
+                raise Halt
+            estimates[state] = heuristic(state)
+        estimate = estimates[state]
+        if estimate is None or g + estimate[0] >= bound:
+            return None
+        pushed += 1  # the entry ends with -g and the state, as best_first reads it
+        return (g + WEIGHT * estimate[0], g, pushed, -g, state)
+
+    found = best_first(init, problem.goal, problem.ngoal, (0, 0, 0, 0, init), helpful,
+                       priority)
+    return None if found.cost is None else (found.cost, found.plan())
 
 
 class RelaxedPlanHeuristic:
@@ -175,12 +169,3 @@ class RelaxedPlanHeuristic:
                 chosen.add(local)
                 open_.extend(pre[local])
         return sum(cost[local] for local in chosen), needed
-
-
-def _path(best: dict[int, tuple[int, int, int]], init: int, state: int) -> tuple[int, ...]:
-    steps: list[int] = []
-    while state != init:
-        _, state, action = best[state]
-        steps.append(action)
-    return tuple(reversed(steps))
-

@@ -1,8 +1,18 @@
-"""search.problem: TODO docstring."""
+"""The state-space problem: a ground task as bit masks, and how a search ends.
+
+:class:`SearchProblem` holds a :class:`vbp_asp.task.ground.GroundTask` as
+numbers: a state is an int whose bit i says that fluent i holds, an action is
+(pre, npre, add, del, cost) as masks and its cost. It is picklable and
+clingo-free, so a forked child can search it (:mod:`vbp_asp.search.prover`).
+Its goal-count bound (:meth:`SearchProblem.goal_bound`) is the lower bound
+every search of this package prunes with. :class:`SearchResult` and
+:class:`SearchStatus` say how one search ended; :func:`budget` lowers a state
+budget where many actions make each state dear.
+"""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, replace
 from enum import Enum
 
@@ -57,6 +67,24 @@ class SearchProblem:
         return SearchProblem(actions, _mask(ground.init), _mask(ground.goal),
                              _mask(ground.ngoal))
 
+    def with_nogoods(self, nogoods: Sequence[Collection[int]], fluents: int) -> SearchProblem:
+        """The same task in which every plan escapes each nogood (a set of action
+        indices): nogood i gets the new fluent ``fluents + i``, which every action
+        outside it adds and the goal requires. The searches then need nothing of
+        their own for the recovering planner's nogoods (``nogoods.lp`` is the
+        same rule in ASP); the goal-count bound stays admissible."""
+        if not nogoods:
+            return self
+        actions = list(self.actions)
+        goal = self.goal
+        for number, nogood in enumerate(nogoods):
+            bit = 1 << (fluents + number)
+            goal |= bit
+            for index, (pre, npre, add, delete, cost) in enumerate(actions):
+                if index not in nogood:
+                    actions[index] = (pre, npre, add | bit, delete, cost)
+        return replace(self, actions=tuple(actions), goal=goal)
+
     def with_landmarks(self, cuts: Sequence[Sequence[int]],
                        shares: Sequence[int]) -> SearchProblem:
         """The same task with LM-cut's cuts (action indices) and their cost
@@ -82,13 +110,20 @@ class SearchProblem:
         as in PDDL (an atom both added and deleted holds)."""
         return [(pre, npre, add, ~delete, cost) for pre, npre, add, delete, cost in self.actions]
 
-    def goal_bound(self) -> Callable[[int], int | None]:
-        """The consistent lower bound on a state's cost to the goal,
-        c_min * ceil(open goal literals / k); None: no plan from that state."""
+    def goal_count(self) -> tuple[int, int]:
+        """(c_min, k) of :meth:`goal_bound`: the least action cost and the most
+        goal literals one action can make true."""
         goal, ngoal = self.goal, self.ngoal
         c_min = min((action[4] for action in self.actions), default=0)
         k = max(((add & goal).bit_count() + (delete & ngoal).bit_count()
                  for _, _, add, delete, _ in self.actions), default=0)
+        return c_min, k
+
+    def goal_bound(self) -> Callable[[int], int | None]:
+        """The consistent lower bound on a state's cost to the goal,
+        c_min * ceil(open goal literals / k); None: no plan from that state."""
+        goal, ngoal = self.goal, self.ngoal
+        c_min, k = self.goal_count()
 
         def bound(state: int) -> int | None:
             open_literals = (goal & ~state).bit_count() + (ngoal & state).bit_count()

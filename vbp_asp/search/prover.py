@@ -5,7 +5,7 @@ ground task: up to :data:`SYNC_STATES` states in process (so small tasks are
 settled before clingo solves anything and their output does not depend on
 which prover finishes first), then, if undecided, in a forked child process
 (:class:`BackgroundSearch`) up to the caller's state limit, on the second
-core while clingo searches on the first; the child's memory (about 350
+core while clingo searches on the first; the child's memory (about 300
 bytes per state) never lands in the planner's process.
 """
 

@@ -1,4 +1,4 @@
-"""Pruning for the state-space search (:mod:`vbp_asp.search.astar`).
+"""Pruning for the state-space searches (:mod:`vbp_asp.search.best_first`).
 
 :class:`SuccessorIndex` narrows the actions tested in a state to those filed
 under its true fluents; :class:`StubbornSets` prunes the interleavings of
@@ -17,28 +17,31 @@ if TYPE_CHECKING:
 class SuccessorIndex:
     """The actions worth testing in a state: each action is filed under one of
     its preconditions (the lowest fluent), so a state looks only at the actions
-    filed under its true fluents, plus those without preconditions. With
-    hundreds of candidate actions (an unpinned view) this is 5-20x fewer tests
-    than trying every action."""
+    filed under its true fluents, plus those without preconditions: kitchen
+    0+2, view 2 tests 305 of its 1 308 candidate actions per state."""
 
     def __init__(self, actions: list[tuple[int, int, int, int, int]]) -> None:
         self._free: list[tuple[int, tuple[int, int, int, int, int]]] = []
+        #: the lowest precondition's bit -> the actions filed under it
         self._filed: dict[int, list[tuple[int, tuple[int, int, int, int, int]]]] = {}
         for index, action in enumerate(actions):
             pre = action[0]
             if pre:
-                key = (pre & -pre).bit_length() - 1
-                self._filed.setdefault(key, []).append((index, action))
+                self._filed.setdefault(pre & -pre, []).append((index, action))
             else:
                 self._free.append((index, action))
         self._keys = 0
         for key in self._filed:
-            self._keys |= 1 << key
+            self._keys |= key
 
     def candidates(self, state: int) -> list[tuple[int, tuple[int, int, int, int, int]]]:
+        """The actions filed under the true fluents of ``state``, lowest fluent first."""
         found = list(self._free)
-        for key in members(state & self._keys):
-            found += self._filed[key]
+        filed, keys = self._filed, state & self._keys
+        while keys:  # members(keys), written out: this runs once per expansion
+            low = keys & -keys
+            found += filed[low]
+            keys ^= low
         return found
 
 
@@ -65,14 +68,15 @@ class StubbornSets:
     states, are then expanded in one order: kitchen 3+5's last view has
     1 020 000 states without pruning, 1 751 with it.
 
-    Computing T costs time; where it prunes little (most IPC tasks here: under
-    5 %), :meth:`stubborn` gives up after a trial of :data:`TRIAL` states and
-    returns None, as Fast Downward's minimum pruning ratio does. In Python, T
-    costs far more per state than generating the successors it saves, so the
-    ratio required is higher than Fast Downward's 20 %: kitchen 1+2, view 2
-    (1308 candidate actions) prunes 32 % at 0.5 ms per T and is settled in
-    11.0 s with pruning, 3.7 s without; 2+5, view 2 prunes 78 % and needs it
-    (1.7 s; more than 1 500 000 states without).
+    Computing T costs time; where it prunes little (kitchen 0+2, view 2: 7 %
+    of the applicable actions), :meth:`stubborn` gives up after a trial of
+    :data:`TRIAL` states and returns None, as Fast Downward's minimum pruning
+    ratio does. In Python, T costs far more per state than generating the
+    successors it saves, so the ratio required is higher than Fast Downward's
+    20 %: kitchen 1+2, view 2 (1308 candidate actions) prunes 32 % and is
+    settled in 14.8 s if pruning is kept, 4.6 s once the trial gives it up;
+    2+5, view 2 prunes 78 % and needs it (2.3 s; more than 1 500 000 states
+    without).
     """
 
     TRIAL = 1000
