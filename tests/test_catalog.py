@@ -9,7 +9,7 @@ import pytest
 from vbp_asp.errors import CatalogError, PddlSemanticError
 from vbp_asp.solver.outcome import Status
 from vbp_asp.vbp.catalog import export_file_name, load_catalog, run_catalog
-from vbp_asp.vbp.planner import PlanOptions
+from vbp_asp.vbp.options import PlanOptions
 
 DOMAIN = """
 (define (domain lamp)

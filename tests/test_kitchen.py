@@ -20,7 +20,8 @@ from vbp_asp.solver.outcome import Status
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.catalog import Catalog, load_catalog
 from vbp_asp.vbp.filter import filter_task
-from vbp_asp.vbp.planner import PlanOptions, plan_task
+from vbp_asp.vbp.options import PlanOptions
+from vbp_asp.vbp.planner import plan_task
 
 ROOT = Path(__file__).resolve().parents[1]
 CATALOG = ROOT / "domains" / "kitchen" / "catalog.yaml"

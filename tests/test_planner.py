@@ -9,11 +9,13 @@ from vbp_asp.pddl.loader import parse_task
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import Status
 from vbp_asp.task.validate import validate_plan
-from vbp_asp.vbp.planner import PlanOptions, expand_modes, plan_task
+from vbp_asp.vbp.options import PlanOptions, expand_modes
+from vbp_asp.vbp.planner import plan_task
 from vbp_asp.vbp.views import parse_views
 
 # Two heaters: view 1 (no device predicates) prefers the cheap one, which can
-# never be switched on -- MODIFY pins it, so view 2 has no plan: `failed`.
+# never be switched on -- MODIFY pins it, so view 2 has no plan: the strict chain
+# reports `failed`, the recovering chain goes back to view 1 with a nogood.
 HEATERS = """
 (define (domain heaters)
   (:requirements :typing :action-costs)
@@ -78,7 +80,8 @@ def test_single_view_finds_the_switchable_heater() -> None:
 def test_view_one_commitment_that_cannot_be_refined_is_failed_not_unsolvable() -> None:
     task, views = heaters()
     seen = []
-    result = plan_task(task, views, PlanOptions(modes="OO"), on_view=seen.append)
+    result = plan_task(task, views, PlanOptions(modes="OO", chain="strict"),
+                       on_view=seen.append)
     assert result.status is Status.FAILED
     assert "view 2 of 2" in result.reason and "not a proof" in result.reason
     assert [r.index for r in seen] == [1, 2]
@@ -88,6 +91,60 @@ def test_view_one_commitment_that_cannot_be_refined_is_failed_not_unsolvable() -
     assert view1.actions_removed == ("switch_on",)
     assert view2.actions_pinned == 1
     assert view2.outcome.status is Status.UNSOLVABLE
+
+
+@pytest.mark.parametrize("modes", ["OO", "SS", "OS", "SO"])
+def test_the_recovering_chain_backtracks_to_the_heater_that_can_be_switched_on(modes) -> None:
+    task, views = heaters()
+    seen = []
+    result = plan_task(task, views, PlanOptions(modes=modes, alternatives=0),
+                       on_view=seen.append)
+    assert result.status is Status.SOLVED
+    assert [str(s) for s in result.plan] == ["(switch_on dear)", "(use_heater dear pot)"]
+    assert result.cost == 6 and validate_plan(task, result.plan).valid
+    assert result.backtracks == 1 and "after 1 backtracks" in result.reason
+    # view 1, view 2 (no plan under the cheap heater's pin), view 1 again with
+    # the nogood, view 2 under the dear heater's pin
+    assert [(r.index, r.alternative, r.nogoods) for r in seen] == [
+        (1, 1, 0), (2, 1, 0), (1, 2, 1), (2, 1, 0)]
+    assert seen[1].outcome.status is Status.UNSOLVABLE
+    assert [str(s) for s in seen[2].plan] == ["(use_heater dear pot)"]
+    assert result.attempts == seen and [r.index for r in result.views] == [1, 2]
+
+
+def test_an_alternative_abstract_plan_as_dear_as_the_best_plan_is_not_refined() -> None:
+    task, views = heaters()
+    result = plan_task(task, views, PlanOptions(modes="OO", alternatives=3))
+    assert result.cost == 6
+    # view 1 again, escaping both nogoods: both heaters, abstract cost 6 = the best
+    last = result.attempts[-1]
+    assert (last.index, last.nogoods, last.cost) == (1, 2, 6)
+    assert len(result.attempts) == 5
+
+
+def test_a_chain_without_backtracks_left_solves_the_full_task_unrestricted() -> None:
+    task, views = heaters()
+    result = plan_task(task, views, PlanOptions(modes="OO", backtracks=0))
+    # mode O on the full task: its optimum
+    assert result.status is Status.SOLVED_OPTIMALLY and result.cost == 6
+    assert "after 0 backtracks" in result.reason
+    assert "plan of the full task without MODIFY's restriction" in result.reason
+    last = result.attempts[-1]
+    assert last.unrestricted and last.index == 2 and last.actions_pinned == 0
+    assert result.views == [last]
+
+
+def test_view_one_without_plans_left_falls_back_to_the_full_task() -> None:
+    # Only the cheap heater exists in view 1's eyes once the dear one is gone:
+    # after the one backtrack, view 1 has no plan escaping its nogood.
+    task = parse_task(HEATERS, HEATERS_PROBLEM.replace("(switchable dear)", "")
+                      .replace("(present dear)", ""))
+    views = parse_views(HEATER_VIEWS, task)
+    result = plan_task(task, views, PlanOptions(modes="OO"))
+    assert result.status is Status.UNSOLVABLE
+    assert result.reason.startswith("full task: ")
+    assert [(r.index, r.nogoods, r.unrestricted) for r in result.attempts] == [
+        (1, 0, False), (2, 0, False), (1, 1, False), (2, 0, True)]
 
 
 def test_contradictory_goal_is_proven_unsolvable_in_view_one() -> None:

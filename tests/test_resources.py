@@ -27,8 +27,8 @@ def test_a_built_wheel_ships_and_finds_the_encodings(tmp_path: Path) -> None:
         archive.extractall(site)
     shipped = {p.name for p in (site / "vbp_asp" / "encodings_data").glob("*.lp")}
     assert shipped == {p.name for p in (ROOT / "encodings").glob("*.lp")}
-    probe = ("import vbp_asp.asp.encodings as r, vbp_asp.asp.compiler as c; "
-             "print(r.encodings_dir()); assert all(p.is_file() for p in c.encoding_files('O'))")
+    probe = ("import vbp_asp.asp.encodings as r; "
+             "print(r.encodings_dir()); assert all(p.is_file() for p in r.encoding_files('O'))")
     run = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True,
                          text=True, timeout=60, env={"PYTHONPATH": str(site), "PATH": ""})
     assert run.returncode == 0, run.stderr

@@ -11,7 +11,8 @@ from __future__ import annotations
 
 from vbp_asp.solver.options import DEFAULTS, SolverOptions
 from vbp_asp.task.model import Task
-from vbp_asp.vbp.planner import PlanOptions, ViewCallback, plan_task
+from vbp_asp.vbp.options import PlanOptions
+from vbp_asp.vbp.planner import ViewCallback, plan_task
 from vbp_asp.vbp.result import PlanResult
 from vbp_asp.vbp.views import ViewSpec
 
@@ -29,6 +30,9 @@ def plan(
     clingo_args: tuple[str, ...] = DEFAULTS.clingo_args,
     state_limit: int = DEFAULTS.state_limit,
     pin_alternatives: bool = DEFAULTS.pin_alternatives,
+    chain: str = _RUN.chain,
+    backtracks: int = _RUN.backtracks,
+    alternatives: int = _RUN.alternatives,
     on_view: ViewCallback | None = None,
 ) -> PlanResult:
     """Plan ``task`` with the given views (None: one view with every predicate).
@@ -37,11 +41,16 @@ def plan(
     view) or one letter for all views; ``timeout`` bounds the whole run in
     seconds; ``state_limit`` bounds mode O's exhaustive state-space search
     (0: clingo's horizon proof only); with ``pin_alternatives`` MODIFY pins
-    every minimal-cost plan of a view whose state space is small; ``on_view``
+    every minimal-cost plan of a view whose state space is small; ``chain``
+    ``"recover"`` goes back over the views with nogoods (at most ``backtracks``
+    times, then the full task) and refines ``alternatives`` more abstract plans
+    of view 1 after the first complete plan, ``"strict"`` is the paper's
+    one-shot Algorithm 1 (:mod:`vbp_asp.vbp.planner`); ``on_view``
     is called with each view's record as soon as that view is solved, so an
     interactive caller sees the abstract plan first.
     """
     solver = SolverOptions(max_horizon=max_horizon, seed=seed, clingo_args=tuple(clingo_args),
                            state_limit=state_limit, pin_alternatives=pin_alternatives)
-    return plan_task(task, views, PlanOptions(modes=modes, timeout=timeout, solver=solver),
-                     on_view=on_view)
+    options = PlanOptions(modes=modes, timeout=timeout, solver=solver, chain=chain,
+                          backtracks=backtracks, alternatives=alternatives)
+    return plan_task(task, views, options, on_view=on_view)

@@ -51,8 +51,8 @@ from dataclasses import dataclass
 
 from clingo import Function, Number, String, Symbol
 
-from vbp_asp.asp.symbols import fluent_symbol
-from vbp_asp.task.model import Action, Atom, Literal, Pins, Task, is_variable
+from vbp_asp.asp.symbols import action_symbol, fluent_symbol
+from vbp_asp.task.model import Action, Atom, Literal, Nogoods, Pins, Task, is_variable
 
 
 @dataclass(frozen=True)
@@ -66,6 +66,7 @@ class CompiledTask:
     facts: tuple[Symbol, ...]
     rules: str
     false_static_goals: tuple[Literal, ...] = ()
+    nogoods: Nogoods = ()
 
 
 
@@ -77,8 +78,9 @@ def either_type_name(types: Sequence[str]) -> str:
     return "(either " + " ".join(sorted(types)) + ")"
 
 
-def compile_task(task: Task, pins: Pins | None = None) -> CompiledTask:
-    """Compile ``task`` (restricted by ``pins``) to facts and schema rules."""
+def compile_task(task: Task, pins: Pins | None = None, nogoods: Nogoods = ()) -> CompiledTask:
+    """Compile ``task`` (restricted by ``pins``) to facts and schema rules; each
+    nogood becomes ``nogood_id(N)`` and ``nogood(N,A)`` facts (``nogoods.lp``)."""
     pins = {} if pins is None else pins
     for name in pins:
         task.action(name)  # KeyError for a pin on an unknown schema: a caller bug
@@ -90,7 +92,12 @@ def compile_task(task: Task, pins: Pins | None = None) -> CompiledTask:
         rules.extend(_schema_rules(task, action, fluents, groundings))
         either_lists.update(p.types for p in action.parameters if len(p.types) > 1)
     facts, false_goals = _facts(task, fluents, either_lists)
-    return CompiledTask(tuple(facts), "\n".join(rules) + "\n", tuple(false_goals))
+    for number, nogood in enumerate(nogoods, start=1):
+        facts.append(Function("nogood_id", [Number(number)]))
+        facts.extend(Function("nogood", [Number(number), action_symbol(step)])
+                     for step in sorted(nogood))
+    return CompiledTask(tuple(facts), "\n".join(rules) + "\n", tuple(false_goals),
+                        tuple(nogoods))
 
 
 # -- facts ----------------------------------------------------------------------

@@ -31,9 +31,12 @@ def encoding_path(name: str) -> Path:
 #: Encoding files per mode letter, in load order (all under ``encodings/``).
 _ENCODINGS: Mapping[str, tuple[str, ...]] = {
     "O": ("reachability.lp", "relevance.lp", "transition.lp", "sequential.lp",
-          "sequential_order.lp", "goal_count.lp", "landmarks.lp", "mutex.lp", "goal.lp"),
-    "S": ("reachability.lp", "relevance.lp", "exists_step.lp", "mutex.lp", "goal.lp"),
-    # Not a planning mode: mode O's relaxation for proofs with zero-cost actions.
+          "sequential_order.lp", "goal_count.lp", "landmarks.lp", "mutex.lp", "nogoods.lp",
+          "goal.lp"),
+    "S": ("reachability.lp", "relevance.lp", "exists_step.lp", "mutex.lp", "nogoods.lp",
+          "goal.lp"),
+    # Not a planning mode: mode O's relaxation for proofs with zero-cost actions
+    # (without the nogoods it is a relaxation still, so its proofs hold under them).
     "Z": ("reachability.lp", "relevance.lp", "zero_relaxed.lp", "mutex.lp"),
 }
 

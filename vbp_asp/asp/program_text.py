@@ -26,12 +26,13 @@ from vbp_asp.asp.fixed_horizon import unroll_files
 from vbp_asp.asp.grounding import landmark_facts, order_facts
 from vbp_asp.asp.session import HorizonSession, Mutexes, SolveStats
 from vbp_asp.search.lmcut import lmcut_of
-from vbp_asp.task.model import Pins, Task
+from vbp_asp.task.model import Nogoods, Pins, Task
 
 
-def program_text(task: Task, pins: Pins | None, mode: str, horizon: int) -> str:
+def program_text(task: Task, pins: Pins | None, mode: str, horizon: int,
+                 nogoods: Nogoods = ()) -> str:
     """The self-contained fixed-horizon program of ``task`` under ``pins``."""
-    compiled = compile_task(task, pins)
+    compiled = compile_task(task, pins, nogoods)
     letter = mode.strip().upper()
     lines = [
         f"% vbp-asp view program: domain '{task.domain_name}', problem '{task.problem_name}', "

@@ -55,7 +55,7 @@ from vbp_asp.errors import INPUT_ERROR_EXIT, OptionError, SourcePos, VbpError
 from vbp_asp.pddl.loader import load_task
 from vbp_asp.task.model import Task
 from vbp_asp.vbp.catalog import load_catalog
-from vbp_asp.vbp.planner import expand_modes
+from vbp_asp.vbp.options import expand_modes
 
 Progress = Callable[[str], None]
 

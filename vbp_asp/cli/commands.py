@@ -26,13 +26,9 @@ from vbp_asp.solver.solve import solve
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.catalog import CatalogRun, export_file_name, load_catalog, run_catalog
 from vbp_asp.vbp.pinfile import offer_to_json, read_offer
-from vbp_asp.vbp.planner import (
-    PlanOptions,
-    ViewProgram,
-    expand_modes,
-    plan_task,
-    view_program,
-)
+from vbp_asp.vbp.options import PlanOptions, expand_modes
+from vbp_asp.vbp.planner import plan_task
+from vbp_asp.vbp.program import ViewProgram, view_program
 from vbp_asp.vbp.result import PlanResult, ViewResult
 from vbp_asp.vbp.views import load_views, single_view
 
@@ -43,7 +39,22 @@ def _plan_options(args: argparse.Namespace) -> PlanOptions:
     solver = SolverOptions(max_horizon=args.max_horizon, seed=args.seed,
                            clingo_args=args.clingo_args, state_limit=args.state_limit,
                            pin_alternatives=args.pin_alternatives)
-    return PlanOptions(modes=args.modes, timeout=args.timeout, solver=solver)
+    return PlanOptions(modes=args.modes, timeout=args.timeout, solver=solver, chain=args.chain,
+                       backtracks=args.backtracks, alternatives=args.alternatives)
+
+
+def _keep_programs(keep: Path, programs: list[tuple[ViewProgram, ViewResult]],
+                   result: PlanResult) -> None:
+    """``--keep-programs``: ``view-N.lp`` and ``view-N.pins.json`` for each view of
+    the chain that gave the result; the views the recovering chain solved besides
+    (earlier alternatives) as ``attempt-I-view-N``, I their place among all attempts."""
+    final = {id(record) for record in result.views}
+    for number, (program, record) in enumerate(programs, start=1):
+        name = (f"view-{program.index}" if id(record) in final
+                else f"attempt-{number}-view-{program.index}")
+        stem = keep / name
+        write_atomic(f"{stem}.pins.json", json.dumps(offer_to_json(program.offer), indent=2))
+        write_atomic(f"{stem}.lp", program.text(max(1, record.outcome.stats.horizon)))
 
 
 def _err(text: str) -> None:
@@ -85,14 +96,15 @@ def run_plan(args: argparse.Namespace) -> int:
             if not args.quiet:
                 _err(view_progress(record, len(views.views)))
 
+        programs: list[tuple[ViewProgram, ViewResult]] = []
+
         def on_program(program: ViewProgram, record: ViewResult) -> None:
-            if keep is None:
-                return
-            stem = keep / f"view-{program.index}"
-            write_atomic(f"{stem}.pins.json", json.dumps(offer_to_json(program.offer), indent=2))
-            write_atomic(f"{stem}.lp", program.text(max(1, record.outcome.stats.horizon)))
+            if keep is not None:
+                programs.append((program, record))
 
         result = plan_task(task, views, options, on_view=on_view, on_program=on_program)
+        if keep is not None:
+            _keep_programs(keep, programs, result)
         deadline.finish()
     if args.json:
         print(json.dumps(result_json(result), indent=2))

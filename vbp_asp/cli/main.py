@@ -24,6 +24,7 @@ from vbp_asp.cli import exitcodes
 from vbp_asp.cli.deadline import interrupted_message, signal_escalation
 from vbp_asp.errors import OptionError, UnsupportedFeatureError, VbpError
 from vbp_asp.solver.options import DEFAULTS
+from vbp_asp.vbp.options import CHAINS, PlanOptions
 
 log = logging.getLogger("vbp_asp")
 
@@ -57,6 +58,18 @@ def _add_solver_options(cmd: argparse.ArgumentParser, default_modes: str) -> Non
     cmd.add_argument("--pin-alternatives", action="store_true",
                      help="where a view's cost is minimal and its state space small, MODIFY "
                           "pins the steps of every plan of that cost, not only the plan's")
+    cmd.add_argument("--chain", choices=CHAINS, default=PlanOptions.chain,
+                     help="recover: a view without a plan sends the chain back to the view "
+                          "before, with a nogood on its plan, and the full task is the last "
+                          "resort; strict: the paper's one-shot Algorithm 1 "
+                          f"(default {PlanOptions.chain})")
+    cmd.add_argument("--backtracks", type=_non_negative_int, default=PlanOptions.backtracks,
+                     help="most backtracks over the views before the full task is solved "
+                          f"without MODIFY's restriction (default {PlanOptions.backtracks})")
+    cmd.add_argument("--alternatives", type=_non_negative_int,
+                     default=PlanOptions.alternatives,
+                     help="abstract plans of view 1 refined after the first complete plan, "
+                          f"the cheapest result kept (default {PlanOptions.alternatives})")
     cmd.add_argument("--clingo", default="", metavar="'ARGS'",
                      help="options passed to clingo, e.g. --clingo='--opt-strategy=usc'")
 

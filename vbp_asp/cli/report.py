@@ -13,11 +13,16 @@ from vbp_asp.vbp.result import PlanResult, ViewResult
 
 
 def view_progress(record: ViewResult, view_count: int) -> str:
-    """One progress line for a solved (or failed) view, as printed on stderr."""
+    """One progress line for a solved (or failed) view, as printed on stderr; a
+    view solved again under nogoods (a backtrack) or the full task solved without
+    MODIFY's restriction says so."""
     out = record.outcome
     cost = "-" if out.cost is None else str(out.cost)
     proven = " (proven)" if out.optimal else ""
-    return (f"view {record.index}/{view_count} [{record.mode}] {out.status}: "
+    again = (" unrestricted (full task, no MODIFY)" if record.unrestricted else
+             f" alternative {record.alternative} ({record.nogoods} nogoods)"
+             if record.nogoods else "")
+    return (f"view {record.index}/{view_count}{again} [{record.mode}] {out.status}: "
             f"{len(record.predicates)} predicates, {record.actions_offered} actions "
             f"({len(record.actions_removed)} removed, {record.actions_pinned} pinned), "
             f"horizon {out.stats.horizon}, cost {cost}{proven}, {record.seconds:.2f}s")
@@ -46,6 +51,9 @@ def view_json(record: ViewResult) -> dict[str, Any]:
         "solve_seconds": round(out.stats.solve_seconds, 4),
         "searched_states": out.stats.searched_states,
         "alternatives": [str(step) for step in out.alternatives],
+        "alternative": record.alternative,
+        "nogoods": record.nogoods,
+        "unrestricted": record.unrestricted,
         "seconds": round(record.seconds, 4),
     }
 
@@ -61,6 +69,11 @@ def result_json(result: PlanResult) -> dict[str, Any]:
         "stopped": None if result.stopped is None else str(result.stopped),
         "seconds": round(result.seconds, 4),
         "views": [view_json(record) for record in result.views],
+        "backtracks": result.backtracks,
+        "attempts": [{"view": r.index, "alternative": r.alternative, "nogoods": r.nogoods,
+                      "unrestricted": r.unrestricted, "status": str(r.outcome.status),
+                      "cost": r.cost, "seconds": round(r.seconds, 4)}
+                     for r in result.attempts],
     }
 
 

@@ -24,7 +24,7 @@ from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
 from vbp_asp.solver.prepare import prepare, prepare_again
 from vbp_asp.solver.progress import Clock, EventCallback
 from vbp_asp.solver.satisficing import solve_s
-from vbp_asp.task.model import Pins, Task
+from vbp_asp.task.model import Nogoods, Pins, Task
 
 #: Mode O's share of the time limit.
 O_SHARE = 0.75
@@ -33,11 +33,11 @@ O_SHARE = 0.75
 DEADLINE_SLACK = 0.25
 
 
-def solve_o_then_s(task: Task, pins: Pins | None, options: SolverOptions,
+def solve_o_then_s(task: Task, pins: Pins | None, nogoods: Nogoods, options: SolverOptions,
                    on_event: EventCallback | None) -> SolveOutcome:
     """Mode O, then (see the module docstring) mode S; ``options.timeout`` is set."""
     clock = Clock(options.timeout)
-    outcome, compiled = _mode_o(task, pins, options,
+    outcome, compiled = _mode_o(task, pins, nogoods, options,
                                 Clock(O_SHARE * (clock.remaining() or 0.0)), on_event)
     if compiled is None or outcome.status is not Status.TIMEOUT \
             or (clock.remaining() or 0.0) <= DEADLINE_SLACK \
@@ -52,11 +52,11 @@ def solve_o_then_s(task: Task, pins: Pins | None, options: SolverOptions,
                    stats=outcome.stats, stopped=outcome.stopped)
 
 
-def _mode_o(task: Task, pins: Pins | None, options: SolverOptions, clock: Clock,
-            on_event: EventCallback | None) -> tuple[SolveOutcome, CompiledTask | None]:
+def _mode_o(task: Task, pins: Pins | None, nogoods: Nogoods, options: SolverOptions,
+            clock: Clock, on_event: EventCallback | None) -> tuple[SolveOutcome, CompiledTask | None]:
     """Mode O's outcome, and the compiled task if it got that far (mode O's
     Controls are released on return)."""
-    prepared = prepare(task, "O", pins, options, clock, on_event)
+    prepared = prepare(task, "O", pins, nogoods, options, clock, on_event)
     if isinstance(prepared, SolveOutcome):
         return prepared, None
     return finish(prepared, solve_o(prepared)), prepared.compiled

@@ -19,7 +19,7 @@ from vbp_asp.search.fewest_objects import fewest_objects
 from vbp_asp.solver.outcome import SolveOutcome, Status, Verdict
 from vbp_asp.solver.prepare import Prepared
 from vbp_asp.solver.progress import log
-from vbp_asp.task.model import GroundAction, Task
+from vbp_asp.task.model import GroundAction, Nogoods, Task, escapes
 from vbp_asp.task.validate import validate_plan
 
 #: States :func:`_alternatives` may look at (it keeps every edge: ~100 bytes each).
@@ -37,7 +37,7 @@ def finish(prepared: Prepared, verdict: Verdict) -> SolveOutcome:
         if options.pin_alternatives:
             alternatives = _alternatives(prepared, outcome.cost, plan)
     return _checked(prepared.task, replace(outcome, plan=plan, alternatives=alternatives,
-                                           stats=prepared.stats))
+                                           stats=prepared.stats), prepared.compiled.nogoods)
 
 
 def _fewest_objects(prepared: Prepared, cost: int,
@@ -67,14 +67,16 @@ def _alternatives(prepared: Prepared, cost: int,
     return tuple(sorted(steps, key=str))
 
 
-def _checked(task: Task, outcome: SolveOutcome) -> SolveOutcome:
-    """Validate the outcome's plan with the simulator; an invalid plan is a bug."""
+def _checked(task: Task, outcome: SolveOutcome, nogoods: Nogoods) -> SolveOutcome:
+    """Validate the outcome's plan with the simulator and against the nogoods; an
+    invalid plan is a bug."""
     if not outcome.status.has_plan:
         return outcome
     report = validate_plan(task, outcome.plan)
-    if not report.valid or report.cost != outcome.cost:
+    if not report.valid or report.cost != outcome.cost or not escapes(outcome.plan, nogoods):
         why = report.message if not report.valid else (
-            f"simulated cost {report.cost} differs from the solver's {outcome.cost}")
+            f"simulated cost {report.cost} differs from the solver's {outcome.cost}"
+            if report.cost != outcome.cost else "it repeats an abstract plan a nogood forbids")
         log.error("internal error: solver plan rejected: %s", why)
         return SolveOutcome(Status.ERROR, reason=f"internal error: the solver's plan is "
                                                  f"invalid: {why}", stats=outcome.stats)

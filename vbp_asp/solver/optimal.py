@@ -62,7 +62,7 @@ import time
 from collections.abc import Sequence
 
 from vbp_asp.asp.session import HorizonSession, Model, ShotStatus
-from vbp_asp.search.problem import SearchProblem, SearchStatus, unsolvable_reason
+from vbp_asp.search.problem import SearchStatus, unsolvable_reason
 from vbp_asp.search.prover import StateSpaceProver
 from vbp_asp.solver.incumbent import Incumbent
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop, Verdict, capped
@@ -324,7 +324,8 @@ class _Search:
                                     self.options.max_horizon,
                                     min(PROBE_IMPROVE_SECONDS, self.options.s_improve_budget),
                                     lambda kind, h, cost: None,
-                                    (side_ground, SearchProblem.of(side_ground)))
+                                    (side_ground, self.prepared.problem),
+                                    self.prepared.compiled.nogoods)
         # Only now: an interrupted shot would send mode S's loop to the next horizon.
         self.side.stop_when = self._space_news
         if outcome.status.has_plan and outcome.cost is not None:
@@ -340,6 +341,7 @@ class _Search:
         shot = self.side.solve(optimize=True, bound=self.best.cost - 1,
                                time_limit=self._time_limit(self.slice))
         if shot.model is not None:
-            self.incumbent.offer(polished(self.task, shot.model), self.low)
+            self.incumbent.offer(polished(self.task, shot.model,
+                                          self.prepared.compiled.nogoods), self.low)
         if shot.status is not ShotStatus.INTERRUPTED:
             self.side.extend_to(self.side.horizon + 1, self.clock.deadline)

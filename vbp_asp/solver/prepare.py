@@ -32,7 +32,7 @@ from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status
 from vbp_asp.solver.progress import Clock, EventCallback, Emit, emitter
 from vbp_asp.task.ground import GroundTask
-from vbp_asp.task.model import Literal, Pins, Task
+from vbp_asp.task.model import Literal, Nogoods, Pins, Task
 from vbp_asp.task.proofs import analyse_goal
 
 
@@ -73,7 +73,7 @@ class Prepared:
         return session, ground
 
 
-def prepare(task: Task, mode: str, pins: Pins | None, options: SolverOptions,
+def prepare(task: Task, mode: str, pins: Pins | None, nogoods: Nogoods, options: SolverOptions,
             clock: Clock, on_event: EventCallback | None) -> Prepared | SolveOutcome:
     """``task`` (restricted by ``pins``) ready for ``mode`` ("O" or "S"), or the
     ``unsolvable`` outcome of the delete-relaxed analysis (module docstring)."""
@@ -82,7 +82,7 @@ def prepare(task: Task, mode: str, pins: Pins | None, options: SolverOptions,
         proof = analyse_goal(task)
         if proof is not None:
             return SolveOutcome(Status.UNSOLVABLE, reason=proof.reason, goal_proof=proof)
-    compiled = compile_task(task, pins)
+    compiled = compile_task(task, pins, nogoods)
     stats = SolveStats()
     if compiled.false_static_goals and not analysed:
         literal = compiled.false_static_goals[0]
@@ -118,8 +118,11 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
             return SolveOutcome(Status.UNSOLVABLE, stats=stats,
                                 reason="the goal is unreachable even when deletes are "
                                        "ignored (delete relaxation)")
+    problem = SearchProblem.of(ground).with_nogoods(
+        [{i for i, action in enumerate(ground.actions) if action in nogood}
+         for nogood in compiled.nogoods], len(ground.fluents))
     return Prepared(task, mode, compiled, options, clock, emitter(on_event, clock), stats,
-                    session, ground, SearchProblem.of(ground), Mutexes(task, ground), bound)
+                    session, ground, problem, Mutexes(task, ground), bound)
 
 
 def arguments(options: SolverOptions) -> list[str]:

@@ -45,7 +45,7 @@ from vbp_asp.solver.prepare import Prepared
 from vbp_asp.solver.progress import Clock, Emit
 from vbp_asp.task.elimination import eliminate_actions
 from vbp_asp.task.ground import GroundTask
-from vbp_asp.task.model import Task
+from vbp_asp.task.model import Nogoods, Task, escapes
 
 #: Seconds per horizon in the first round; growth per round; share of the i-th
 #: open horizon (GAMMA**i); most horizons open at once.
@@ -80,7 +80,7 @@ def solve_s(prepared: Prepared) -> Verdict:
     prepared.session.add_mutexes(prepared.mutexes)
     outcome = solve_satisficing(prepared.task, prepared.session, prepared.clock,
                                 options.max_horizon, options.s_improve_budget, prepared.emit,
-                                (prepared.ground, prepared.problem))
+                                (prepared.ground, prepared.problem), prepared.compiled.nogoods)
     return Verdict(outcome, minimal=False)
 
 
@@ -116,11 +116,13 @@ def settled_small(session: HorizonSession, ground: GroundTask, problem: SearchPr
 
 def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_horizon: int,
                       improve_budget: float, emit: Emit,
-                      searched: tuple[GroundTask, SearchProblem] | None = None) -> SolveOutcome:
+                      searched: tuple[GroundTask, SearchProblem] | None = None,
+                      nogoods: Nogoods = ()) -> SolveOutcome:
     """Mode S on a session whose ``base`` is grounded (see the module docstring);
     with ``searched`` (the session's ground task and its search form) the plan
     is finally improved on the object-restricted task
-    (:mod:`vbp_asp.search.improve`)."""
+    (:mod:`vbp_asp.search.improve`); every plan escapes the ``nogoods`` the
+    session's program holds."""
     started = time.monotonic()
     first = _first_plan(session, clock, max_horizon, emit)
     if isinstance(first, SolveOutcome):
@@ -130,7 +132,7 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
                          max(IMPROVE_MIN, IMPROVE_FACTOR * (time.monotonic() - started)))
     h, model = first
     session.select(h)
-    best = polished(task, model)
+    best = polished(task, model, nogoods)
     emit("plan", h, best.cost)
     proof = f"first plan at horizon {h}"
     # Improve: minimize cost under "cost < best" at h, then at h+1, ... (larger
@@ -145,7 +147,7 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
         better = session.solve(optimize=True, bound=best.cost - 1, time_limit=budget)
         stale += 1
         if better.model is not None:
-            improved = polished(task, better.model)
+            improved = polished(task, better.model, nogoods)
             if improved.cost < best.cost:
                 best = improved
                 stale = 0
@@ -159,7 +161,7 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
         h += 1
     if searched is not None:
         restricted = _restricted_improvement(task, *searched, best,
-                                             Clock(clock.limit(improve_budget)))
+                                             Clock(clock.limit(improve_budget)), nogoods)
         if restricted is not None:
             best = restricted
             emit("plan", h, best.cost)
@@ -173,7 +175,7 @@ RESTRICTED_ROUNDS = 3
 
 
 def _restricted_improvement(task: Task, ground: GroundTask, problem: SearchProblem,
-                            best: Model, clock: Clock) -> Model | None:
+                            best: Model, clock: Clock, nogoods: Nogoods) -> Model | None:
     """A cheaper plan found on the actions over the objects of ``best`` and the
     goal, repeated on the objects of each cheaper plan; None if none."""
     improved = None
@@ -184,7 +186,7 @@ def _restricted_improvement(task: Task, ground: GroundTask, problem: SearchProbl
             break
         cost, indices = found
         best = polished(task, Model(tuple(ground.actions[i] for i in indices),
-                                    (), cost))
+                                    (), cost), nogoods)
         improved = best
     return improved
 
@@ -227,10 +229,11 @@ def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int,
             slice_ *= SLICE_GROWTH
 
 
-def polished(task: Task, model: Model) -> Model:
-    """The model's plan after greedy action elimination."""
+def polished(task: Task, model: Model, nogoods: Nogoods = ()) -> Model:
+    """The model's plan after greedy action elimination, unless that plan no
+    longer escapes the nogoods (it would repeat a forbidden abstract plan)."""
     plan = eliminate_actions(task, model.plan)
-    if len(plan) == len(model.plan):
+    if len(plan) == len(model.plan) or not escapes(plan, nogoods):
         return model
     cost = sum(task.ground_cost(task.action(step.name), step.args) for step in plan)
     return Model(plan, (), cost)

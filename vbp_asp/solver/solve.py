@@ -34,21 +34,22 @@ from vbp_asp.solver.outcome import SolveOutcome
 from vbp_asp.solver.prepare import prepare
 from vbp_asp.solver.progress import Clock, EventCallback, SolverEvent
 from vbp_asp.solver.satisficing import solve_s
-from vbp_asp.task.model import Pins, Task
+from vbp_asp.task.model import Nogoods, Pins, Task
 
 __all__ = ["SolverEvent", "SolverOptions", "solve"]
 
 
-def solve(task: Task, mode: str, *, pins: Pins | None = None,
+def solve(task: Task, mode: str, *, pins: Pins | None = None, nogoods: Nogoods = (),
           options: SolverOptions = DEFAULTS,
           on_event: EventCallback | None = None) -> SolveOutcome:
-    """Plan ``task`` (restricted by ``pins``) in mode ``"O"`` or ``"S"``."""
+    """Plan ``task`` (restricted by ``pins``) in mode ``"O"`` or ``"S"``; the plan
+    escapes every nogood (:data:`vbp_asp.task.model.Nogoods`)."""
     letter = mode.strip().upper()
     if letter not in ("O", "S"):
         raise OptionError(f"solver mode must be 'S' or 'O' (got '{mode}')")
     if letter == "O" and options.s_fallback and options.timeout is not None:
-        return solve_o_then_s(task, pins, options, on_event)
-    prepared = prepare(task, letter, pins, options, Clock(options.timeout), on_event)
+        return solve_o_then_s(task, pins, nogoods, options, on_event)
+    prepared = prepare(task, letter, pins, nogoods, options, Clock(options.timeout), on_event)
     if isinstance(prepared, SolveOutcome):
         return prepared
     strategy = solve_o if letter == "O" else solve_s

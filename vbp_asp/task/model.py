@@ -319,3 +319,15 @@ class Task:
 #: is offered unrestricted; a schema mapped to an empty set is not offered at all.
 #: An empty partial grounding (``frozenset()``) also means "unrestricted".
 Pins = Mapping[str, frozenset[frozenset[tuple[str, str]]]]
+
+#: Abstract plans a view may not repeat (the recovering planner's nogoods): each
+#: is the set of the view's ground actions that one earlier plan had pinned. A
+#: plan *escapes* a nogood when one of its steps lies outside it; a plan that
+#: does not would give the next view the same pins or fewer (:func:`escapes`).
+Nogoods = tuple[frozenset["GroundAction"], ...]
+
+
+def escapes(plan: Iterable[GroundAction], nogoods: Nogoods) -> bool:
+    """True if ``plan`` has, for every nogood, a step outside it."""
+    steps = set(plan)
+    return all(steps - nogood for nogood in nogoods)

@@ -20,7 +20,8 @@ from vbp_asp.errors import CatalogError, SourcePos
 from vbp_asp.files import read_text
 from vbp_asp.pddl.loader import load_task, parse_goal, replace_goal
 from vbp_asp.task.model import Literal, Task
-from vbp_asp.vbp.planner import PlanOptions, plan_task
+from vbp_asp.vbp.options import PlanOptions
+from vbp_asp.vbp.planner import plan_task
 from vbp_asp.vbp.result import PlanResult
 from vbp_asp.vbp.views import ViewSpec, compose_yaml, load_views
 

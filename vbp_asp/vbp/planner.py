@@ -1,214 +1,271 @@
-"""View-based planning: the paper's Algorithm 1 on top of the ASP solver.
+"""View-based planning: the chain over the views, one-shot or recovering.
 
-For each view n (a growing set of predicates P^n):
+For each view n (a growing set of predicates P^n) the task is restricted to
+what MODIFY offered and FILTERed to P^n (:func:`vbp_asp.vbp.program.view_program`),
+the solver plans it in the view's mode with MODIFY's partial groundings as
+pins, and MODIFY turns the plan into the offer for view n+1. The last view
+keeps every predicate, so its plan is a plan of the task; it is validated on
+the full task before it is returned. View 1 is a relaxation of the task, so a
+proof of unsolvability there holds for the task.
 
-1. ``restrict_task`` keeps the schemas MODIFY offered, ``filter_task`` drops the
-   literals of predicates outside P^n (FILTER),
-2. the solver plans for the filtered task in the view's mode (``S`` or ``O``),
-   with MODIFY's partial groundings compiled into the ASP program as pins,
-3. ``modify`` turns the view's plan into the offer for view n+1.
+``strict`` is Algorithm 1: each view commits to one plan, MODIFY pins it, and a
+later view without a plan ends the run as ``failed``.
 
-The last view keeps every predicate, so its plan is a plan of the original task;
-it is validated by the independent simulator before it is returned. View 1 is a
-relaxation of the task (FILTER only removes conditions), so a proof of
-unsolvability there holds for the task; a later view without a plan is
-``failed`` (MODIFY's restriction is the paper's known incompleteness).
+``recover`` (the default) goes back instead. When view k finds no plan under
+MODIFY's restriction, view k-1 is solved again with a *nogood*: the set of its
+ground actions that the failed plan had pinned (the plan's steps and its
+alternatives). Every plan of view k-1 must now use an action outside that set
+(``encodings/nogoods.lp``; the state-space searches get the same rule as an
+extra goal fluent, :meth:`vbp_asp.search.problem.SearchProblem.with_nogoods`).
+A plan inside the set would give view k the same pins or fewer, and a view
+whose task only lost actions has no plan either; so where view k's failure was
+a proof (``unsolvable`` under the pins), the nogood loses no plan. When view
+k-1 runs out of plans it gets a nogood in view k-2, and so on. After
+``backtracks`` backtracks (a count of work, not seconds), or when view 1 has
+no plan left, the full task is solved without MODIFY's restriction in the last
+view's mode; a run is ``failed`` only when that finds no plan either.
+
+After the first complete plan the chain may look for a cheaper one
+(``alternatives``): view 1 is solved again with a nogood on its plan, so that
+a different abstract plan (another device, container or route, equal in view
+1) is refined; the cheapest complete plan is kept. An alternative whose
+abstract cost already reaches the best complete plan's cost is not refined:
+refinements only add cost to what their view-1 plan pays.
+
+Every view solved is recorded (``PlanResult.attempts``): which alternative of
+that view it was and how many nogoods it had.
 """
 
 from __future__ import annotations
 
-import logging
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
-from vbp_asp.asp.program_text import program_text
-from vbp_asp.errors import OptionError
-from vbp_asp.solver.options import DEFAULTS, SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
 from vbp_asp.solver.solve import solve
-from vbp_asp.task.model import Pins, Task
+from vbp_asp.task.model import GroundAction, Nogoods, Task
 from vbp_asp.task.proofs import analyse_goal
 from vbp_asp.task.validate import validate_plan
-from vbp_asp.vbp.filter import FilterResult, filter_task
-from vbp_asp.vbp.modify import (
-    ActionOffer,
-    count_pinned,
-    initial_offer,
-    modify,
-    pins_for_view,
-    restrict_task,
-)
+from vbp_asp.vbp.modify import ActionOffer, count_pinned, initial_offer, modify
+from vbp_asp.vbp.options import PlanOptions, expand_modes
+from vbp_asp.vbp.program import ViewProgram, view_program
 from vbp_asp.vbp.result import PlanResult, ViewResult
 from vbp_asp.vbp.views import View, ViewSpec, single_view
 
-log = logging.getLogger(__name__)
-
-MODE_LETTERS = frozenset("SO")
-
 #: Called with each view's record as soon as the view is solved.
 ViewCallback = Callable[[ViewResult], None]
+#: Called with each view's program and record (``--keep-programs``).
+ProgramCallback = Callable[[ViewProgram, ViewResult], None]
 
 
-@dataclass(frozen=True)
-class ViewProgram:
-    """What one view hands to the solver: the filtered task, its pins, the offer."""
+@dataclass
+class _Run:
+    """What one chain run has done so far."""
 
-    index: int
-    mode: str
-    offer: ActionOffer
-    filtered: FilterResult
-    pins: Pins
+    task: Task
+    spec: ViewSpec
+    modes: str
+    options: PlanOptions
+    deadline: float | None
+    on_view: ViewCallback | None
+    on_program: ProgramCallback | None
+    started: float
+    attempts: list[ViewResult]
+    backtracks: int = 0
 
-    def text(self, horizon: int, mode: str | None = None) -> str:
-        """The view's self-contained ASP program at ``horizon`` (the clingo pipeline)."""
-        return program_text(self.filtered.task, self.pins, mode or self.mode, horizon)
+    def remaining(self) -> float | None:
+        return None if self.deadline is None else max(0.0, self.deadline - time.monotonic())
+
+    def out_of_time(self) -> bool:
+        return self.deadline is not None and time.monotonic() >= self.deadline
+
+    def solve_view(self, view: View, offer: ActionOffer,
+                   nogoods: Nogoods) -> tuple[ViewProgram, ViewResult]:
+        """FILTER, MODIFY's pins and the nogoods for ``view``; solve it; record it."""
+        began = time.monotonic()
+        mode = self.modes[view.index - 1]
+        program = view_program(self.task, view, offer, mode, nogoods)
+        refined_later = view.index < len(self.spec.views)
+        solver = self.options.solver
+        outcome = solve(program.filtered.task, mode, pins=program.pins, nogoods=nogoods,
+                        options=replace(solver, timeout=self.remaining(),
+                                        goal_analysis=view.index == 1, s_fallback=True,
+                                        refined_later=refined_later,
+                                        pin_alternatives=solver.pin_alternatives
+                                        and refined_later))
+        if outcome.goal_proof is not None:
+            outcome = replace(outcome, reason=f"view {view.index}: {outcome.reason}")
+        record = ViewResult(
+            index=view.index, mode=mode, predicates=tuple(sorted(view.predicates)),
+            actions_offered=len(program.filtered.task.actions),
+            actions_removed=program.filtered.removed_actions,
+            actions_pinned=count_pinned(program.pins), outcome=outcome,
+            seconds=time.monotonic() - began, alternative=len(nogoods) + 1,
+            nogoods=len(nogoods))
+        self._report(record, program)
+        return program, record
+
+    def solve_unrestricted(self) -> ViewResult:
+        """The last resort: the full task in the last view's mode, no MODIFY."""
+        began = time.monotonic()
+        mode = self.modes[-1]
+        outcome = solve(self.task, mode, options=replace(
+            self.options.solver, timeout=self.remaining(), goal_analysis=True,
+            s_fallback=True, refined_later=False, pin_alternatives=False))
+        record = ViewResult(
+            index=len(self.spec.views), mode=mode, predicates=tuple(sorted(self.task.predicates)),
+            actions_offered=len(self.task.actions), actions_removed=(), actions_pinned=0,
+            outcome=outcome, seconds=time.monotonic() - began, unrestricted=True)
+        self._report(record, None)
+        return record
+
+    def kept(self, best: PlanResult) -> PlanResult:
+        """The best result so far, with every attempt made up to now."""
+        return replace(best, attempts=list(self.attempts), backtracks=self.backtracks,
+                       seconds=time.monotonic() - self.started)
+
+    def _report(self, record: ViewResult, program: ViewProgram | None) -> None:
+        self.attempts.append(record)
+        if self.on_view is not None:
+            self.on_view(record)
+        if self.on_program is not None and program is not None:
+            self.on_program(program, record)
+
+    def result(self, status: Status, records: list[ViewResult], *, plan: tuple[GroundAction, ...]
+               = (), cost: int | None = None, reason: str = "",
+               stopped: Stop | None = None) -> PlanResult:
+        return PlanResult(status, plan=plan, cost=cost, unit_cost=self.task.unit_cost,
+                          reason=reason, views=list(records),
+                          seconds=time.monotonic() - self.started,
+                          stopped=stopped, attempts=list(self.attempts),
+                          backtracks=self.backtracks)
 
 
-def view_program(task: Task, view: View, offer: ActionOffer | None = None,
-                 mode: str = "O") -> ViewProgram:
-    """FILTER and MODIFY for one view: the program the solver gets for it."""
-    offer = offer if offer is not None else initial_offer(task)
-    filtered = filter_task(restrict_task(task, offer), view.predicates)
-    return ViewProgram(view.index, mode, offer, filtered, pins_for_view(offer, filtered))
-
-
-@dataclass(frozen=True)
-class PlanOptions:
-    """Options of a whole planning run (all views).
-
-    ``modes``: one letter per view, or one for all (:func:`expand_modes`);
-    ``timeout``: seconds for the whole run (None: no limit); ``solver``: the
-    options of every view's solver call, of which the planner sets per view
-    ``timeout`` (the time left), ``goal_analysis`` (view 1), ``refined_later``
-    and ``pin_alternatives`` (where a next view reads them) and ``s_fallback``.
-    """
-
-    modes: str = "S"
-    timeout: float | None = None
-    solver: SolverOptions = DEFAULTS
-
-
-def expand_modes(modes: str, view_count: int) -> str:
-    """One mode letter per view: ``"O"`` -> ``"OOO"``; raises OptionError if malformed."""
-    letters = modes.strip().upper()
-    if not letters or any(c not in MODE_LETTERS for c in letters):
-        raise OptionError(f"modes must be letters S or O, one per view (got '{modes}')")
-    if len(letters) == 1:
-        return letters * view_count
-    if len(letters) != view_count:
-        raise OptionError(
-            f"modes '{modes}' has {len(letters)} letters but there are {view_count} views"
-        )
-    return letters
-
-
-def plan_task(
-    task: Task,
-    views: ViewSpec | None = None,
-    options: PlanOptions = PlanOptions(),
-    on_view: ViewCallback | None = None,
-    on_program: Callable[[ViewProgram, ViewResult], None] | None = None,
-) -> PlanResult:
-    """Plan ``task`` view by view; statuses are values, never exceptions for outcomes.
-
-    ``on_view`` gets each view's record as soon as it is solved (the abstract
-    plan is ready first); ``on_program`` gets each view's program with its
-    record after it is solved (``--keep-programs``).
-    """
+def plan_task(task: Task, views: ViewSpec | None = None,
+              options: PlanOptions = PlanOptions(), on_view: ViewCallback | None = None,
+              on_program: ProgramCallback | None = None) -> PlanResult:
+    """Plan ``task`` view by view (module docstring); statuses are values, never
+    exceptions. ``on_view`` gets each view's record as soon as it is solved (the
+    abstract plan is ready first), ``on_program`` each view's program with it."""
     started = time.monotonic()
     spec = views if views is not None else single_view(task)
     modes = expand_modes(options.modes, len(spec.views))
     deadline = None if options.timeout is None else started + options.timeout
-
-    offer = initial_offer(task)
-    records: list[ViewResult] = []
-    outcome: SolveOutcome | None = None
-    for view, mode in zip(spec.views, modes):
-        view_started = time.monotonic()
-        program = view_program(task, view, offer, mode)
-        filtered, pins = program.filtered, program.pins
-        outcome = _solve_view(filtered.task, view, mode, pins, options, deadline,
-                              refined_later=view.index < len(spec.views))
-        record = ViewResult(
-            index=view.index,
-            mode=mode,
-            predicates=tuple(sorted(view.predicates)),
-            actions_offered=len(filtered.task.actions),
-            actions_removed=filtered.removed_actions,
-            actions_pinned=count_pinned(pins),
-            outcome=outcome,
-            seconds=time.monotonic() - view_started,
-        )
-        records.append(record)
-        if on_view is not None:
-            on_view(record)
-        if on_program is not None:
-            on_program(program, record)
-        if not outcome.status.has_plan:
-            return _no_plan(task, view, len(spec.views), outcome, records, started)
-        offer = modify(task, offer, filtered, (*outcome.plan, *outcome.alternatives))
-
-    assert outcome is not None
-    return _final(task, outcome, records, started)
-
-
-def _solve_view(task: Task, view: View, mode: str, pins: Pins, options: PlanOptions,
-                deadline: float | None, refined_later: bool = False) -> SolveOutcome:
-    """Solve one filtered view in the time left.
-
-    View 1 is a relaxation of the task, so the solver first tries the goal's
-    unsolvability proofs there (``goal_analysis``): a proof holds for the task.
-    Under a time limit an ``O`` view that runs out of time falls back to mode
-    ``S`` (:mod:`vbp_asp.solver.fallback`).
-    """
-    remaining = None if deadline is None else max(0.0, deadline - time.monotonic())
-    outcome = solve(task, mode, pins=pins, options=replace(
-        options.solver, timeout=remaining, goal_analysis=view.index == 1,
-        refined_later=refined_later, s_fallback=True,
-        pin_alternatives=options.solver.pin_alternatives and refined_later))
-    if outcome.goal_proof is not None:
-        return replace(outcome, reason=f"view {view.index}: {outcome.reason}")
-    return outcome
+    run = _Run(task, spec, modes, options, deadline, on_view, on_program, started, [])
+    views = spec.views
+    offers: list[ActionOffer] = [initial_offer(task)] * len(views)
+    nogoods: list[list[frozenset[GroundAction]]] = [[] for _ in views]
+    chain: list[ViewResult] = []  # the records of the views solved in the current chain
+    best: PlanResult | None = None
+    extra = options.alternatives if len(views) > 1 and options.chain == "recover" else 0
+    k = 0
+    while True:
+        program, record = run.solve_view(views[k], offers[k], tuple(nogoods[k]))
+        chain[k:] = [record]
+        outcome = record.outcome
+        if outcome.status.has_plan and k + 1 < len(views):
+            if k == 0 and best is not None and best.cost is not None \
+                    and outcome.cost is not None and outcome.cost >= best.cost:
+                return run.kept(best)  # this abstract plan alone costs what the best does
+            offers[k + 1] = modify(task, offers[k], program.filtered,
+                                   (*outcome.plan, *outcome.alternatives))
+            nogoods[k + 1] = []
+            k += 1
+            continue
+        if outcome.status.has_plan:
+            found = _final(run, outcome, chain)
+            best = found if found.status is Status.ERROR else _better(best, found)
+            if found.status is Status.ERROR or extra <= 0 or run.out_of_time():
+                return run.kept(best)
+            extra -= 1
+            nogoods[0].append(_pinned(chain[0]))
+            k = 0
+            continue
+        # View k has no plan.
+        if best is not None:
+            if k == 0 or run.backtracks >= options.backtracks or run.out_of_time():
+                return run.kept(best)
+        elif options.chain == "strict" or (k == 0 and not nogoods[0]) or _time_up(run, outcome):
+            return _no_plan(run, views[k], outcome, chain)
+        elif k == 0 or run.backtracks >= options.backtracks:
+            return _unrestricted(run, views[k], outcome, chain)
+        run.backtracks += 1
+        nogoods[k - 1].append(_pinned(chain[k - 1]))
+        k -= 1
 
 
-def _no_plan(task: Task, view: View, view_count: int, outcome: SolveOutcome,
-             records: list[ViewResult], started: float) -> PlanResult:
+def _pinned(record: ViewResult) -> frozenset[GroundAction]:
+    """The view's ground actions its plan handed to MODIFY: steps and alternatives."""
+    return frozenset((*record.outcome.plan, *record.outcome.alternatives))
+
+
+def _time_up(run: _Run, outcome: SolveOutcome) -> bool:
+    return run.out_of_time() or (outcome.status is Status.TIMEOUT
+                                 and outcome.stopped is Stop.TIME_LIMIT)
+
+
+def _better(best: PlanResult | None, found: PlanResult) -> PlanResult:
+    """The cheaper of two complete results (the earlier one on a tie)."""
+    if best is None or (found.cost is not None and best.cost is not None
+                        and found.cost < best.cost):
+        return found
+    return best
+
+
+def _unrestricted(run: _Run, view: View, outcome: SolveOutcome,
+                  chain: list[ViewResult]) -> PlanResult:
+    """The chain is spent: the full task without MODIFY's restriction."""
+    why = (f"view {view.index} found no plan under MODIFY's restriction ({outcome.reason}) "
+           f"after {run.backtracks} backtracks")
+    record = run.solve_unrestricted()
+    full = record.outcome
+    if full.status.has_plan:
+        found = _final(run, full, [record])
+        return replace(found, reason=f"{why}; plan of the full task without MODIFY's "
+                                     f"restriction" + (f" ({full.proof})" if full.proof else ""))
+    if full.status is Status.UNSOLVABLE:
+        return run.result(Status.UNSOLVABLE, [*chain, record], reason=f"full task: {full.reason}")
+    return run.result(Status.FAILED if full.status is not Status.TIMEOUT else Status.TIMEOUT,
+                      [*chain, record], stopped=full.stopped,
+                      reason=f"{why}; the full task without MODIFY's restriction: "
+                             f"{full.status} ({full.reason})")
+
+
+def _no_plan(run: _Run, view: View, outcome: SolveOutcome,
+             chain: list[ViewResult]) -> PlanResult:
     """Map a view without a plan to the run's status (SPEC §5).
 
     Only view 1 (a relaxation) or the full task can prove unsolvability; when a
     later view has no plan, the full task is analysed once more before the run
     is reported ``failed``.
     """
-    status = outcome.status
-    reason = outcome.reason
+    status, reason = outcome.status, outcome.reason
+    count = len(run.spec.views)
     if status is Status.UNSOLVABLE and view.index > 1:
-        proof = analyse_goal(task)
+        proof = analyse_goal(run.task)
         if proof is not None:
             reason = f"full task: {proof.reason}"
         else:
             status = Status.FAILED
-            reason = (f"view {view.index} of {view_count} found no plan under MODIFY's "
+            reason = (f"view {view.index} of {count} found no plan under MODIFY's "
                       f"restriction ({outcome.reason}); this is not a proof of unsolvability")
     elif status is Status.TIMEOUT and view.index > 1 and outcome.stopped is Stop.HORIZON_CAP:
         reason = f"view {view.index}: {outcome.reason}"
     stopped = outcome.stopped if status is Status.TIMEOUT else None
-    return PlanResult(status, unit_cost=task.unit_cost, reason=reason, views=records,
-                      seconds=time.monotonic() - started, stopped=stopped)
+    return run.result(status, chain, reason=reason, stopped=stopped)
 
 
-def _final(task: Task, outcome: SolveOutcome, records: list[ViewResult],
-           started: float) -> PlanResult:
+def _final(run: _Run, outcome: SolveOutcome, chain: list[ViewResult]) -> PlanResult:
     """Validate the last view's plan on the full task and build the result."""
-    report = validate_plan(task, outcome.plan)
+    report = validate_plan(run.task, outcome.plan)
     if not report.valid:
-        log.error("internal error: invalid plan: %s", report.message)
-        return PlanResult(Status.ERROR, unit_cost=task.unit_cost,
-                          reason=f"internal error: the plan found is invalid: {report.message}",
-                          views=records, seconds=time.monotonic() - started)
-    optimal = len(records) == 1 and outcome.optimal
+        return run.result(Status.ERROR, chain, reason=f"internal error: the plan found is "
+                                                       f"invalid: {report.message}")
+    single = len(chain) == 1 and (len(run.spec.views) == 1 or chain[0].unrestricted)
+    optimal = single and outcome.optimal
     status = Status.SOLVED_OPTIMALLY if optimal else Status.SOLVED
-    reason = outcome.proof if len(records) == 1 else ""
-    return PlanResult(status, plan=outcome.plan, cost=report.cost, unit_cost=task.unit_cost,
-                      reason=reason, views=records, seconds=time.monotonic() - started)
-
+    reason = outcome.proof if single else ""
+    if run.backtracks and not single:
+        reason = f"after {run.backtracks} backtracks over the views"
+    return run.result(status, chain, plan=outcome.plan, cost=report.cost, reason=reason)

@@ -29,6 +29,11 @@ class ViewResult:
     actions_pinned: int
     outcome: SolveOutcome
     seconds: float
+    #: The view's try under the current offer (1 + its nogoods) and its nogoods.
+    alternative: int = 1
+    nogoods: int = 0
+    #: The recovering chain's last resort: the full task without MODIFY.
+    unrestricted: bool = False
 
     @property
     def plan(self) -> tuple[GroundAction, ...]:
@@ -44,7 +49,8 @@ class PlanResult:
     """The result of :func:`vbp_asp.plan`: status, validated plan, cost, views.
 
     ``stopped``: for a ``timeout``, the limit that ended the run (the time limit,
-    or the horizon cap of the view without a plan); None otherwise.
+    or the horizon cap of the view without a plan); None otherwise. ``views``
+    holds the records of the chain that gave the plan (or ended the run).
     """
 
     status: Status
@@ -55,3 +61,6 @@ class PlanResult:
     views: list[ViewResult] = field(default_factory=list)
     seconds: float = 0.0
     stopped: Stop | None = None
+    #: Every view solved, in order (the recovering chain solves views again).
+    attempts: list[ViewResult] = field(default_factory=list)
+    backtracks: int = 0
