@@ -134,17 +134,19 @@ def test_a_chain_without_backtracks_left_solves_the_full_task_unrestricted() -> 
     assert result.views == [last]
 
 
-def test_view_one_without_plans_left_falls_back_to_the_full_task() -> None:
-    # Only the cheap heater exists in view 1's eyes once the dear one is gone:
-    # after the one backtrack, view 1 has no plan escaping its nogood.
+def test_a_view_refuted_under_every_earlier_offer_proves_the_task_unsolvable() -> None:
+    # Without the dear heater no heater can be switched on: view 2 has no plan
+    # even in the delete relaxation under view 1's own (unrestricted) offer, so no
+    # plan of view 1 can help, and view 2 is a relaxation of the task.
     task = parse_task(HEATERS, HEATERS_PROBLEM.replace("(switchable dear)", "")
                       .replace("(present dear)", ""))
     views = parse_views(HEATER_VIEWS, task)
     result = plan_task(task, views, PlanOptions(modes="OO"))
     assert result.status is Status.UNSOLVABLE
-    assert result.reason.startswith("full task: ")
-    assert [(r.index, r.nogoods, r.unrestricted) for r in result.attempts] == [
-        (1, 0, False), (2, 0, False), (1, 1, False), (2, 0, True)]
+    assert result.reason.startswith("view 2 without MODIFY's restriction")
+    assert [(r.index, r.nogoods) for r in result.attempts] == [(1, 0), (2, 0)]
+    strict = plan_task(task, views, PlanOptions(modes="OO", chain="strict"))
+    assert strict.status is Status.UNSOLVABLE and strict.reason.startswith("full task: ")
 
 
 def test_contradictory_goal_is_proven_unsolvable_in_view_one() -> None:

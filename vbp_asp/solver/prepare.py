@@ -125,6 +125,20 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
                     session, ground, problem, Mutexes(task, ground), bound)
 
 
+def relaxed_refutation(task: Task, pins: Pins | None) -> str | None:
+    """Why ``task`` under ``pins`` has no plan even when deletes are ignored (a
+    false static goal, or a goal literal outside the delete relaxation as the
+    grounding of ``base`` computes it), or None. Costs one grounding of ``base``;
+    the recovering planner uses it to find which view's plan a failure goes back to."""
+    compiled = compile_task(task, pins)
+    if compiled.false_static_goals:
+        return f"goal literal {compiled.false_static_goals[0]} is false and static"
+    session = HorizonSession(compiled, encoding_files("S"), [], SolveStats(), size_stats=False)
+    session.ground_base()
+    unreachable = session.unreachable_goals(task.goal)
+    return _unreachable_reason(unreachable[0]) if unreachable else None
+
+
 def arguments(options: SolverOptions) -> list[str]:
     """clingo's arguments: the driver's own, then the caller's ``clingo_args``."""
     args = [f"--seed={options.seed}"]

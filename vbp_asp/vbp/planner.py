@@ -43,6 +43,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
+from vbp_asp.solver.prepare import relaxed_refutation
 from vbp_asp.solver.solve import solve
 from vbp_asp.task.model import GroundAction, Nogoods, Task
 from vbp_asp.task.proofs import analyse_goal
@@ -190,9 +191,33 @@ def plan_task(task: Task, views: ViewSpec | None = None,
             return _no_plan(run, views[k], outcome, chain)
         elif k == 0 or run.backtracks >= options.backtracks:
             return _unrestricted(run, views[k], outcome, chain)
+        culprit = _culprit(run, views[k], offers[:k]) if outcome.status is Status.UNSOLVABLE \
+            else k - 1
+        if culprit < 0:
+            return run.result(Status.UNSOLVABLE, chain, reason=(
+                f"view {k + 1} without MODIFY's restriction (a relaxation of the task): "
+                f"{outcome.reason}"))
         run.backtracks += 1
-        nogoods[k - 1].append(_pinned(chain[k - 1]))
-        k -= 1
+        nogoods[culprit].append(_pinned(chain[culprit]))
+        k = culprit
+
+
+def _culprit(run: _Run, view: View, offers: list[ActionOffer]) -> int:
+    """The view whose plan a proven failure of ``view`` goes back to (backjumping).
+
+    ``offers[i]`` is what view i was offered. Every offer MODIFY derives from a
+    plan of view i allows only instances that ``offers[i]`` allows, so where
+    ``view`` has no plan even in the delete relaxation under ``offers[i]``, no
+    plan of views i.. can help: the blame lies with an earlier view. The
+    result is the last view i under whose offer ``view`` is not refuted that
+    way, or -1 when it is refuted under every offer (a proof for the task).
+    """
+    mode = run.modes[view.index - 1]
+    for i in range(len(offers) - 1, -1, -1):
+        program = view_program(run.task, view, offers[i], mode)
+        if relaxed_refutation(program.filtered.task, program.pins) is None:
+            return i
+    return -1
 
 
 def _pinned(record: ViewResult) -> frozenset[GroundAction]:
