@@ -27,7 +27,8 @@ from vbp_asp.asp.compiler import CompiledTask, compile_task
 from vbp_asp.asp.encodings import encoding_files
 from vbp_asp.asp.session import HorizonSession, Mutexes, SolveStats
 from vbp_asp.search.lmcut import LmCut, lmcut_of
-from vbp_asp.search.problem import SearchProblem
+from vbp_asp.search.astar import astar
+from vbp_asp.search.problem import SearchProblem, SearchStatus, budget, unsolvable_reason
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status
 from vbp_asp.solver.progress import Clock, EventCallback, Emit, emitter
@@ -125,18 +126,33 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
                     session, ground, problem, Mutexes(task, ground), bound)
 
 
-def relaxed_refutation(task: Task, pins: Pins | None) -> str | None:
-    """Why ``task`` under ``pins`` has no plan even when deletes are ignored (a
-    false static goal, or a goal literal outside the delete relaxation as the
-    grounding of ``base`` computes it), or None. Costs one grounding of ``base``;
-    the recovering planner uses it to find which view's plan a failure goes back to."""
+#: States the quick refutation may search (fewer with many actions: at most
+#: REFUTATION_WORK / actions), the budget of mode S's search on small tasks.
+REFUTATION_STATES = 5_000
+REFUTATION_WORK = 150_000
+
+
+def quick_refutation(task: Task, pins: Pins | None) -> str | None:
+    """Why ``task`` under ``pins`` has no plan, where that is cheap to show: a
+    false static goal, a goal literal outside the delete relaxation (as the
+    grounding of ``base`` computes it), or an exhausted state space of at most
+    REFUTATION_STATES states; None otherwise. Costs one grounding of ``base``
+    and a bounded search (counted in states, so machine speed does not change
+    the answer); the recovering planner uses it to find which view's plan a
+    failure goes back to."""
     compiled = compile_task(task, pins)
     if compiled.false_static_goals:
         return f"goal literal {compiled.false_static_goals[0]} is false and static"
     session = HorizonSession(compiled, encoding_files("S"), [], SolveStats(), size_stats=False)
-    session.ground_base()
+    ground = session.ground_base()
     unreachable = session.unreachable_goals(task.goal)
-    return _unreachable_reason(unreachable[0]) if unreachable else None
+    if unreachable:
+        return _unreachable_reason(unreachable[0])
+    problem = SearchProblem.of(ground)
+    if not problem.searchable:
+        return None
+    found = astar(problem, budget(REFUTATION_STATES, REFUTATION_WORK, len(problem.actions)))
+    return unsolvable_reason(found) if found.status is SearchStatus.UNSOLVABLE else None
 
 
 def arguments(options: SolverOptions) -> list[str]:

@@ -39,7 +39,7 @@ class PlanOptions:
     timeout: float | None = None
     solver: SolverOptions = DEFAULTS
     chain: str = "recover"
-    backtracks: int = 8
+    backtracks: int = 4
     alternatives: int = 1
 
     def __post_init__(self) -> None:

@@ -43,7 +43,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
-from vbp_asp.solver.prepare import relaxed_refutation
+from vbp_asp.solver.prepare import quick_refutation
 from vbp_asp.solver.solve import solve
 from vbp_asp.task.model import GroundAction, Nogoods, Task
 from vbp_asp.task.proofs import analyse_goal
@@ -159,16 +159,18 @@ def plan_task(task: Task, views: ViewSpec | None = None,
     nogoods: list[list[frozenset[GroundAction]]] = [[] for _ in views]
     chain: list[ViewResult] = []  # the records of the views solved in the current chain
     best: PlanResult | None = None
+    chain0_cost = 0
     extra = options.alternatives if len(views) > 1 and options.chain == "recover" else 0
     k = 0
     while True:
         program, record = run.solve_view(views[k], offers[k], tuple(nogoods[k]))
         chain[k:] = [record]
         outcome = record.outcome
+        if k == 0 and best is None and outcome.cost is not None:
+            chain0_cost = outcome.cost  # view 1's cost in the first complete chain
         if outcome.status.has_plan and k + 1 < len(views):
-            if k == 0 and best is not None and best.cost is not None \
-                    and outcome.cost is not None and outcome.cost >= best.cost:
-                return run.kept(best)  # this abstract plan alone costs what the best does
+            if k == 0 and best is not None and not _worth_refining(outcome, best, chain0_cost):
+                return run.kept(best)
             offers[k + 1] = modify(task, offers[k], program.filtered,
                                    (*outcome.plan, *outcome.alternatives))
             nogoods[k + 1] = []
@@ -207,17 +209,28 @@ def _culprit(run: _Run, view: View, offers: list[ActionOffer]) -> int:
 
     ``offers[i]`` is what view i was offered. Every offer MODIFY derives from a
     plan of view i allows only instances that ``offers[i]`` allows, so where
-    ``view`` has no plan even in the delete relaxation under ``offers[i]``, no
-    plan of views i.. can help: the blame lies with an earlier view. The
-    result is the last view i under whose offer ``view`` is not refuted that
-    way, or -1 when it is refuted under every offer (a proof for the task).
+    ``view`` has no plan even under ``offers[i]`` (shown by
+    :func:`vbp_asp.solver.prepare.quick_refutation`: delete relaxation or a
+    small exhausted state space), no plan of views i.. can help: the blame lies
+    with an earlier view. The result is the last view i under whose offer
+    ``view`` is not refuted that way, or -1 when it is refuted under every
+    offer (a proof for the task: view 1's offer restricts nothing).
     """
     mode = run.modes[view.index - 1]
     for i in range(len(offers) - 1, -1, -1):
         program = view_program(run.task, view, offers[i], mode)
-        if relaxed_refutation(program.filtered.task, program.pins) is None:
+        if quick_refutation(program.filtered.task, program.pins) is None:
             return i
     return -1
+
+
+def _worth_refining(outcome: SolveOutcome, best: PlanResult, first: int) -> bool:
+    """Whether an alternative plan of view 1 is refined: it must tie with view 1's
+    plan of the first complete chain (a near-miss in view 1 is seldom made up by
+    later views, and each refinement costs a whole chain), and it must cost less
+    than the best complete plan (refinements only add to it)."""
+    assert outcome.cost is not None
+    return outcome.cost <= first and (best.cost is None or outcome.cost < best.cost)
 
 
 def _pinned(record: ViewResult) -> frozenset[GroundAction]:

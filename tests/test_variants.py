@@ -1,0 +1,71 @@
+"""Kitchen variants (``domains/kitchen/variants/``): where a view's plan is a bad choice.
+
+Each variant changes the paper's kitchen the way a new user's kitchen would
+(a second device that does the same job with more steps, a device that cannot
+be opened, a robot that opens nothing, more containers; see the folder's
+README). The recovering chain must solve every solvable goal (no ``failed``),
+with a plan that is valid on the full task; the strict chain (the paper's
+Algorithm 1) shows what the recovery buys.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from vbp_asp.solver.outcome import Status
+from vbp_asp.task.validate import validate_plan
+from vbp_asp.vbp.catalog import load_catalog
+from vbp_asp.vbp.options import PlanOptions
+from vbp_asp.vbp.planner import plan_task
+
+VARIANTS = Path(__file__).resolve().parents[1] / "domains" / "kitchen" / "variants"
+
+#: Goals the recovering chain still misses, and why (strict xfail: a fix shows).
+MISSES = {
+    ("no_door_skill", "iced_mint_tea+toast"): "view 2 of every abstract plan grounds for "
+                                              "longer than the limit",
+}
+
+
+def entries(expect: str) -> list[tuple[str, str]]:
+    found = []
+    for catalog_file in sorted(VARIANTS.glob("*/catalog.yaml")):
+        catalog = load_catalog(catalog_file)
+        found += [(catalog_file.parent.name, entry.id) for entry in catalog.entries
+                  if entry.expect == expect]
+    return found
+
+
+def run(variant: str, goal: str, **options: object):
+    catalog = load_catalog(VARIANTS / variant / "catalog.yaml")
+    entry = next(e for e in catalog.entries if e.id == goal)
+    task = catalog.task_for(entry)
+    result = plan_task(task, catalog.views, PlanOptions(timeout=30, **options))
+    return task, result
+
+
+@pytest.mark.parametrize("variant,goal", [
+    pytest.param(v, g, marks=pytest.mark.xfail(reason=MISSES[v, g], strict=True))
+    if (v, g) in MISSES else (v, g) for v, g in entries("solvable")])
+def test_the_recovering_chain_solves_every_solvable_variant_goal(variant, goal) -> None:
+    task, result = run(variant, goal)
+    assert result.status is Status.SOLVED, result.reason
+    assert validate_plan(task, result.plan).valid
+
+
+def test_a_fridge_that_cannot_be_opened_fails_the_strict_chain_not_the_recovering_one() -> None:
+    task, strict = run("no_door_skill", "cold_cola", chain="strict")
+    assert strict.status is Status.FAILED
+    _, recovered = run("no_door_skill", "cold_cola")
+    assert recovered.status is Status.SOLVED and recovered.cost == 7
+    assert recovered.backtracks >= 1
+    # the failure in view 3 is refuted under view 2's own offer: back to view 1
+    assert [r.index for r in recovered.attempts][:4] == [1, 2, 3, 1]
+
+
+def test_an_alternative_of_view_one_takes_the_toaster_instead_of_the_grill() -> None:
+    _, one_shot = run("grill_toasts", "toast", alternatives=0)
+    _, with_alternative = run("grill_toasts", "toast", alternatives=1)
+    assert one_shot.cost == 11 and with_alternative.cost == 8
