@@ -18,7 +18,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from vbp_asp.argtypes import whole_number
+from vbp_asp.argtypes import positive_float, whole_number
 from vbp_asp.asp.encodings import encodings_dir
 from vbp_asp.bench.model import FD_CONFIGS, VBP_CONFIGS, is_fd
 from vbp_asp.bench.runners import fd_version, find_fd_driver
@@ -72,16 +72,6 @@ def _split(text: str) -> tuple[str, ...]:
     return tuple(x.strip() for x in text.split(",") if x.strip())
 
 
-def _number(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got '{text}'") from None
-    if not value > 0:
-        raise argparse.ArgumentTypeError(f"expected a positive number, got '{text}'")
-    return value
-
-
 _count = whole_number(1)
 
 
@@ -99,7 +89,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-fd", dest="fd", action="store_false", help="vbp-asp only")
     p.add_argument("--fd-configs", default=",".join(FD_CONFIGS),
                    help=f"Fast Downward configurations (default {','.join(FD_CONFIGS)})")
-    p.add_argument("--timeout", type=_number, default=20.0, help="seconds per run (default 20)")
+    p.add_argument("--timeout", type=positive_float, default=20.0, help="seconds per run (default 20)")
     p.add_argument("--repeat", type=_count, default=1, help="repetitions (medians reported)")
     p.add_argument("--only", default="", help="comma-separated goal ids / IPC keys or domains")
     p.add_argument("--out", default="bench-out", help="output folder (default bench-out)")

@@ -40,7 +40,7 @@ class PlanOptions:
     solver: SolverOptions = DEFAULTS
     chain: str = "recover"
     backtracks: int = 4
-    alternatives: int = 1
+    alternatives: int = 0
 
     def __post_init__(self) -> None:
         if self.chain not in CHAINS:

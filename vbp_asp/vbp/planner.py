@@ -27,10 +27,13 @@ view's mode; a run is ``failed`` only when that finds no plan either.
 
 After the first complete plan the chain may look for a cheaper one
 (``alternatives``): view 1 is solved again with a nogood on its plan, so that
-a different abstract plan (another device, container or route, equal in view
-1) is refined; the cheapest complete plan is kept. An alternative whose
-abstract cost already reaches the best complete plan's cost is not refined:
-refinements only add cost to what their view-1 plan pays.
+a different abstract plan (another device, container or route) is refined;
+the cheapest complete plan is kept. Only an alternative that ties with the
+first view-1 plan, and costs less than the best complete plan, is refined.
+It is off by default: on the kitchen catalog one alternative finds nothing
+cheaper and raises the median time by 75%; where two devices tie in view 1
+but differ in detail (the grill_toasts variant) it finds the plan without the
+detour (four goals 3 cheaper).
 
 Every view solved is recorded (``PlanResult.attempts``): which alternative of
 that view it was and how many nogoods it had.
