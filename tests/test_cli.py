@@ -177,3 +177,37 @@ def test_kept_view_programs_reproduce_each_views_cost_with_plain_clingo(tmp_path
     assert main(["compile", argv[1], argv[2], "--views", argv[4], "--view", "3",
                  "--pins", str(keep / "view-3.pins.json"), "-o", str(again), "-q"]) == 0
     assert again.read_text() == (keep / "view-3.lp").read_text()
+
+
+def test_kept_programs_of_a_recovered_run_hold_the_nogoods_for_plain_clingo(tmp_path, capsys) -> None:
+    """The heaters of tests/test_planner.py: view 1's first plan (the cheap heater)
+    cannot be refined; the kept program of view 1's second attempt holds the
+    nogood as ASP facts, and plain clingo finds that attempt's cost (the dear heater)."""
+    from tests.test_planner import HEATER_VIEWS, HEATERS, HEATERS_PROBLEM
+    (tmp_path / "d.pddl").write_text(HEATERS)
+    (tmp_path / "p.pddl").write_text(HEATERS_PROBLEM)
+    (tmp_path / "v.yaml").write_text(HEATER_VIEWS)
+    keep = tmp_path / "keep"
+    argv = ["plan", str(tmp_path / "d.pddl"), str(tmp_path / "p.pddl"), "--views",
+            str(tmp_path / "v.yaml"), "--modes", "OO", "--json", "-q", "--keep-programs", str(keep)]
+    assert main(argv) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["backtracks"] == 1 and result["cost"] == 6
+    assert [(a["view"], a["nogoods"], a["status"]) for a in result["attempts"]] == [
+        (1, 0, "solved-optimally"), (2, 0, "unsolvable"), (1, 1, "solved-optimally"),
+        (2, 0, "solved-optimally")]
+    # the views of the returned chain keep their names; the others are numbered
+    assert sorted(p.name for p in keep.glob("*.lp")) == [
+        "attempt-1-view-1.lp", "attempt-2-view-2.lp", "view-1.lp", "view-2.lp"]
+    program = (keep / "view-1.lp").read_text()
+    assert "nogood_id(1)." in program and 'nogood(1,act("use_heater","cheap","pot")).' in program
+    run = subprocess.run([sys.executable, "-m", "clingo", str(keep / "view-1.lp"), "--outf=2"],
+                         capture_output=True, text=True, timeout=120)
+    data = json.loads(run.stdout)
+    assert data["Result"] == "OPTIMUM FOUND"
+    assert data["Models"]["Costs"][-1] == result["views"][0]["cost"] == 5
+    # compile rebuilds that program from the kept pins file, nogoods included
+    again = tmp_path / "again.lp"
+    assert main(["compile", argv[1], argv[2], "--views", argv[4], "--view", "1", "--mode", "O",
+                 "--pins", str(keep / "view-1.pins.json"), "-o", str(again), "-q"]) == 0
+    assert again.read_text() == program

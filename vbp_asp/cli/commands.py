@@ -53,7 +53,8 @@ def _keep_programs(keep: Path, programs: list[tuple[ViewProgram, ViewResult]],
         name = (f"view-{program.index}" if id(record) in final
                 else f"attempt-{number}-view-{program.index}")
         stem = keep / name
-        write_atomic(f"{stem}.pins.json", json.dumps(offer_to_json(program.offer), indent=2))
+        write_atomic(f"{stem}.pins.json",
+                     json.dumps(offer_to_json(program.offer, program.nogoods), indent=2))
         write_atomic(f"{stem}.lp", program.text(max(1, record.outcome.stats.horizon)))
 
 
@@ -171,11 +172,11 @@ def run_compile(args: argparse.Namespace) -> int:
     index = args.view or len(views.views)
     if index > len(views.views):
         raise OptionError(f"--view {index}: there are only {len(views.views)} views")
-    offer = read_offer(args.pins, task) if args.pins else None
+    offer, nogoods = read_offer(args.pins, task) if args.pins else (None, ())
     if offer is None and index > 1:
         raise OptionError(f"--view {index} needs --pins (written by 'vbp-asp plan "
                           f"--keep-programs DIR' as DIR/view-{index}.pins.json)")
-    program = view_program(task, views.views[index - 1], offer, mode)
+    program = view_program(task, views.views[index - 1], offer, mode, nogoods)
     horizon = args.horizon
     if horizon is None:
         # Mode S: the first horizon with a plan (the makespan), not wherever the
