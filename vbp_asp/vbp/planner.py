@@ -192,12 +192,15 @@ def plan_task(task: Task, views: ViewSpec | None = None,
         if best is not None:
             if k == 0 or run.backtracks >= options.backtracks or run.out_of_time():
                 return run.kept(best)
-        elif options.chain == "strict" or (k == 0 and not nogoods[0]) or _time_up(run, outcome):
+        elif options.chain == "strict" or (k == 0 and not nogoods[0]) \
+                or outcome.status is Status.ERROR or _time_up(run, outcome):
             return _no_plan(run, views[k], outcome, chain)
         elif k == 0 or run.backtracks >= options.backtracks:
             return _unrestricted(run, views[k], outcome, chain)
         culprit = _culprit(run, views[k], offers[:k]) if outcome.status is Status.UNSOLVABLE \
             else k - 1
+        if culprit < 0 and best is not None:
+            return run.kept(best)  # cannot be: a plan exists; the quick proof is not trusted
         if culprit < 0:
             return run.result(Status.UNSOLVABLE, chain, reason=(
                 f"view {k + 1} without MODIFY's restriction (a relaxation of the task): "
