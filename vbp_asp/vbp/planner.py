@@ -136,9 +136,10 @@ class _Run:
         if self.on_program is not None and program is not None:
             self.on_program(program, record)
 
-    def result(self, status: Status, records: list[ViewResult], *, plan: tuple[GroundAction, ...]
-               = (), cost: int | None = None, reason: str = "",
+    def result(self, status: Status, records: list[ViewResult], *,
+               plan: tuple[GroundAction, ...] = (), cost: int | None = None, reason: str = "",
                stopped: Stop | None = None) -> PlanResult:
+        """The run's result with ``records`` as its views and every attempt so far."""
         return PlanResult(status, plan=plan, cost=cost, unit_cost=self.task.unit_cost,
                           reason=reason, views=list(records),
                           seconds=time.monotonic() - self.started,
