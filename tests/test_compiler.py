@@ -238,9 +238,9 @@ def test_every_encoding_opens_with_a_comment_naming_its_predicates() -> None:
 
 def test_the_facts_derived_after_grounding_give_the_action_order_and_landmarks() -> None:
     ctl = ground_base(compile_task(blocks()))  # keep it alive while its atoms are read
-    ground_task = read_ground_task(ctl.symbolic_atoms)
-    facts = {str(s) for s in order_facts(ground_task)
-             + landmark_facts(ground_task, lmcut_of(ground_task).cuts)}
+    grounded = read_ground_task(ctl.symbolic_atoms)
+    facts = {str(s) for s in order_facts(grounded)
+             + landmark_facts(grounded, lmcut_of(grounded.task).cuts)}
     # Ordered by relaxed layer (pickups at 0, stacks at 1), then by symbol.
     assert {'aid(act("pickup","a"),1)', 'aid(act("pickup","b"),2)',
             'aid(act("stack","a","b"),3)', 'lmcut(1)', 'lmcut(2)', 'lm_disjoint'} <= facts

@@ -19,18 +19,30 @@ Both are added as facts through the backend before the first step is grounded.
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 
 import clingo
 from clingo import Function, Number, Symbol
 
-from vbp_asp.asp.symbols import action_symbol, atom_of, fluent_symbol, ground_action
+from vbp_asp.asp.symbols import atom_of, fluent_symbol, ground_action
 from vbp_asp.search.lmcut import RelaxedAction, relaxed_levels
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.invariants import synthesize_invariants
 from vbp_asp.task.model import Task
 
 
-def read_ground_task(atoms: clingo.SymbolicAtoms) -> GroundTask:
+@dataclass(frozen=True)
+class Grounded:
+    """The ground task read off a grounded ``base``, with clingo's symbol of each
+    of its fluents and actions (same order), so facts about them need not be
+    built from the task's terms again (~9 µs a symbol)."""
+
+    task: GroundTask
+    fluents: tuple[Symbol, ...]
+    actions: tuple[Symbol, ...]
+
+
+def read_ground_task(atoms: clingo.SymbolicAtoms) -> Grounded:
     """Collect the ground task from a Control whose ``base`` part is grounded."""
     fluent_ids: dict[Symbol, int] = {}
 
@@ -63,25 +75,28 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> GroundTask:
     def pick(table: list[list[int]]) -> tuple[tuple[int, ...], ...]:
         return tuple(tuple(table[i]) for i in order)
 
-    return GroundTask(
-        fluents=tuple(atom_of(f) for f in sorted(fluent_ids, key=fluent_ids.__getitem__)),
-        actions=tuple(ground_action(candidates[i]) for i in order), pre=pick(tables["pre"]),
+    fluents = tuple(sorted(fluent_ids, key=fluent_ids.__getitem__))
+    actions = tuple(candidates[i] for i in order)
+    task = GroundTask(
+        fluents=tuple(atom_of(f) for f in fluents),
+        actions=tuple(ground_action(act) for act in actions), pre=pick(tables["pre"]),
         npre=pick(tables["npre"]), add=pick(tables["add"]), delete=pick(tables["del"]),
         cost=tuple(cost[i] for i in order), init=tuple(init), goal=tuple(goal),
         ngoal=tuple(ngoal))
+    return Grounded(task, fluents, actions)
 
 
-def order_facts(task: GroundTask) -> list[Symbol]:
+def order_facts(grounded: Grounded) -> list[Symbol]:
     """``aid(A,I)`` (1-based position), the per-fluent chains first/next/last and
     ``chained(F)`` for every fluent some candidate mentions or changes."""
-    actions = [action_symbol(action) for action in task.actions]
+    task, actions = grounded.task, grounded.actions
     facts = [Function("aid", [act, Number(i)]) for i, act in enumerate(actions, start=1)]
     touching: dict[int, list[int]] = {}
     for i in range(len(actions)):
         for fluent in {*task.pre[i], *task.npre[i], *task.add[i], *task.delete[i]}:
             touching.setdefault(fluent, []).append(i)
     for fluent, chain in touching.items():
-        f = fluent_symbol(task.fluents[fluent])
+        f = grounded.fluents[fluent]
         facts.append(Function("chained", [f]))
         facts.append(Function("first", [f, actions[chain[0]]]))
         for a, b in zip(chain, chain[1:]):
@@ -90,7 +105,7 @@ def order_facts(task: GroundTask) -> list[Symbol]:
     return facts
 
 
-def landmark_facts(task: GroundTask, cuts: Iterable[Sequence[int]]) -> list[Symbol]:
+def landmark_facts(grounded: Grounded, cuts: Iterable[Sequence[int]]) -> list[Symbol]:
     """``lmcut(I)`` and ``lm(I,A)`` per cut (indices into ``task.actions``),
     ``lm_disjoint`` if no action is in two cuts."""
     facts: list[Symbol] = []
@@ -101,7 +116,7 @@ def landmark_facts(task: GroundTask, cuts: Iterable[Sequence[int]]) -> list[Symb
         for action in cut:
             disjoint = disjoint and action not in seen
             seen.add(action)
-            facts.append(Function("lm", [Number(number), action_symbol(task.actions[action])]))
+            facts.append(Function("lm", [Number(number), grounded.actions[action]]))
     if facts and disjoint:
         facts.append(Function("lm_disjoint"))
     return facts

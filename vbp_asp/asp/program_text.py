@@ -59,7 +59,8 @@ def derived_facts(task: Task, compiled: CompiledTask, letter: str) -> list[Symbo
     session = HorizonSession(compiled, encoding_files(letter), [], SolveStats(),
                              size_stats=False)
     ground = session.ground_base()
-    facts = order_facts(ground) + Mutexes(task, ground).facts()
+    assert session.base is not None
+    facts = order_facts(session.base) + Mutexes(task, ground).facts()
     if letter == "O":
-        facts += landmark_facts(ground, lmcut_of(ground).cuts)
+        facts += landmark_facts(session.base, lmcut_of(ground).cuts)
     return facts

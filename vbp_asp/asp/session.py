@@ -27,8 +27,14 @@ import clingo
 from clingo import Function, Number
 
 from vbp_asp.asp.compiler import CompiledTask
-from vbp_asp.asp.grounding import landmark_facts, mutex_facts, order_facts, read_ground_task
-from vbp_asp.asp.symbols import action_symbol, fluent_symbol
+from vbp_asp.asp.grounding import (
+    Grounded,
+    landmark_facts,
+    mutex_facts,
+    order_facts,
+    read_ground_task,
+)
+from vbp_asp.asp.symbols import fluent_symbol
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import GroundAction, Literal, Task
 
@@ -74,6 +80,7 @@ class HorizonSession:
         self._size_stats = size_stats
         self.horizon = -1   # the horizon being solved
         self.grounded = -1  # the largest grounded horizon
+        self.base: Grounded | None = None  # the ground task of base (ground_base)
         self._actions: tuple[GroundAction, ...] = ()  # the candidates in aid order
         self._costs: tuple[int, ...] = ()
         self._aid: dict[clingo.Symbol, int] = {}  # candidate symbol -> its aid index
@@ -99,9 +106,11 @@ class HorizonSession:
         """Add the verified mutex groups (``mutex.lp`` reads them as redundant constraints)."""
         self.add_facts(mutexes.facts())
 
-    def add_landmarks(self, ground: GroundTask, cuts: Iterable[Sequence[int]]) -> None:
-        """Add LM-cut's cuts (indices into ``ground.actions``) as landmarks (``landmarks.lp``)."""
-        self.add_facts(landmark_facts(ground, cuts))
+    def add_landmarks(self, cuts: Iterable[Sequence[int]]) -> None:
+        """Add LM-cut's cuts (indices into the ground task's actions) as landmarks
+        (``landmarks.lp``); after :meth:`ground_base`."""
+        assert self.base is not None, "ground_base first"
+        self.add_facts(landmark_facts(self.base, cuts))
 
     def use_pairwise_ordering(self) -> None:
         """``sequential_order.lp`` with one constraint per pair of actions (``order_pairs``)."""
@@ -118,10 +127,11 @@ class HorizonSession:
         self._ground([("base", []), ("check", [Number(0)])])
         self.grounded = 0
         self.select(0)
-        task = read_ground_task(self._ctl.symbolic_atoms)
+        self.base = read_ground_task(self._ctl.symbolic_atoms)
+        task = self.base.task
         self._actions, self._costs = task.actions, task.cost
-        self._aid = {action_symbol(act): i for i, act in enumerate(task.actions)}
-        self.add_facts(order_facts(task))
+        self._aid = {act: i for i, act in enumerate(self.base.actions)}
+        self.add_facts(order_facts(self.base))
         return task
 
     def unreachable_goals(self, goal: Sequence[Literal]) -> list[Literal]:

@@ -20,7 +20,7 @@ from vbp_asp.solver.outcome import SolveOutcome, Status, Verdict
 from vbp_asp.solver.prepare import Prepared
 from vbp_asp.solver.progress import log
 from vbp_asp.task.model import GroundAction, Nogoods, Task, escapes
-from vbp_asp.task.validate import validate_plan
+from vbp_asp.task.validate import ValidationReport, validate_plan
 
 #: States :func:`_alternatives` may look at (it keeps every edge: ~100 bytes each).
 ALTERNATIVE_STATES = 20_000
@@ -67,16 +67,24 @@ def _alternatives(prepared: Prepared, cost: int,
     return tuple(sorted(steps, key=str))
 
 
+def _rejection(report: ValidationReport, outcome: SolveOutcome, nogoods: Nogoods) -> str:
+    """Why the plan is rejected, or "" if it is not."""
+    if not report.valid:
+        return report.message
+    if report.cost != outcome.cost:
+        return f"simulated cost {report.cost} differs from the solver's {outcome.cost}"
+    if not escapes(outcome.plan, nogoods):
+        return "it repeats an abstract plan a nogood forbids"
+    return ""
+
+
 def _checked(task: Task, outcome: SolveOutcome, nogoods: Nogoods) -> SolveOutcome:
     """Validate the outcome's plan with the simulator and against the nogoods; an
     invalid plan is a bug."""
     if not outcome.status.has_plan:
         return outcome
-    report = validate_plan(task, outcome.plan)
-    if not report.valid or report.cost != outcome.cost or not escapes(outcome.plan, nogoods):
-        why = report.message if not report.valid else (
-            f"simulated cost {report.cost} differs from the solver's {outcome.cost}"
-            if report.cost != outcome.cost else "it repeats an abstract plan a nogood forbids")
+    why = _rejection(validate_plan(task, outcome.plan), outcome, nogoods)
+    if why:
         log.error("internal error: solver plan rejected: %s", why)
         return SolveOutcome(Status.ERROR, reason=f"internal error: the solver's plan is "
                                                  f"invalid: {why}", stats=outcome.stats)

@@ -103,7 +103,7 @@ def _add_derived_facts(session: HorizonSession, ground: GroundTask,
                        cuts: Sequence[tuple[int, ...]]) -> None:
     """The facts a mode-O session needs once base is grounded: landmarks, and the
     switch to pairwise ordering constraints for small tasks."""
-    session.add_landmarks(ground, cuts)
+    session.add_landmarks(cuts)
     if len(ground.actions) <= ORDER_PAIRS_MAX:
         session.use_pairwise_ordering()
 

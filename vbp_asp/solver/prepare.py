@@ -28,7 +28,7 @@ from vbp_asp.asp.encodings import encoding_files
 from vbp_asp.asp.session import HorizonSession, Mutexes, SolveStats
 from vbp_asp.search.lmcut import LmCut, lmcut_of
 from vbp_asp.search.astar import astar
-from vbp_asp.search.problem import SearchProblem, SearchStatus, budget, unsolvable_reason
+from vbp_asp.search.problem import SearchProblem, SearchStatus, budget
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status
 from vbp_asp.solver.progress import Clock, EventCallback, Emit, emitter
@@ -126,33 +126,36 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
                     session, ground, problem, Mutexes(task, ground), bound)
 
 
-#: States the quick refutation may search (fewer with many actions: at most
-#: REFUTATION_WORK / actions), the budget of mode S's search on small tasks.
-REFUTATION_STATES = 5_000
-REFUTATION_WORK = 150_000
+#: A small task's state space is searched up to this many states, fewer with many
+#: candidate actions (at most SMALL_TASK_WORK / actions): a few hundredths of a
+#: second. Mode S does so before any horizon (:func:`vbp_asp.solver.satisficing.
+#: settled_small`), and :func:`refuted_quickly` to show that a task has no plan.
+SMALL_TASK_STATES = 5_000
+SMALL_TASK_WORK = 150_000
 
 
-def quick_refutation(task: Task, pins: Pins | None) -> str | None:
-    """Why ``task`` under ``pins`` has no plan, where that is cheap to show: a
+def small_task_budget(problem: SearchProblem) -> int:
+    """The state budget of a search on a small task (SMALL_TASK_STATES)."""
+    return budget(SMALL_TASK_STATES, SMALL_TASK_WORK, len(problem.actions))
+
+
+def refuted_quickly(task: Task, pins: Pins | None) -> bool:
+    """True where it is cheap to show that ``task`` under ``pins`` has no plan: a
     false static goal, a goal literal outside the delete relaxation (as the
-    grounding of ``base`` computes it), or an exhausted state space of at most
-    REFUTATION_STATES states; None otherwise. Costs one grounding of ``base``
-    and a bounded search (counted in states, so machine speed does not change
-    the answer); the recovering planner uses it to find which view's plan a
-    failure goes back to."""
+    grounding of ``base`` computes it), or an exhausted small state space. Costs
+    one grounding of ``base`` and a search bounded in states (so machine speed
+    does not change the answer); the recovering planner uses it to find which
+    view's plan a failure goes back to."""
     compiled = compile_task(task, pins)
     if compiled.false_static_goals:
-        return f"goal literal {compiled.false_static_goals[0]} is false and static"
+        return True
     session = HorizonSession(compiled, encoding_files("S"), [], SolveStats(), size_stats=False)
     ground = session.ground_base()
-    unreachable = session.unreachable_goals(task.goal)
-    if unreachable:
-        return _unreachable_reason(unreachable[0])
+    if session.unreachable_goals(task.goal):
+        return True
     problem = SearchProblem.of(ground)
-    if not problem.searchable:
-        return None
-    found = astar(problem, budget(REFUTATION_STATES, REFUTATION_WORK, len(problem.actions)))
-    return unsolvable_reason(found) if found.status is SearchStatus.UNSOLVABLE else None
+    return problem.searchable and \
+        astar(problem, small_task_budget(problem)).status is SearchStatus.UNSOLVABLE
 
 
 def arguments(options: SolverOptions) -> list[str]:

@@ -37,11 +37,10 @@ from vbp_asp.search.improve import improve, restricted_actions
 from vbp_asp.search.problem import (
     SearchProblem,
     SearchStatus,
-    budget,
     unsolvable_reason,
 )
 from vbp_asp.solver.outcome import SolveOutcome, Status, Verdict, capped, timed_out
-from vbp_asp.solver.prepare import Prepared
+from vbp_asp.solver.prepare import Prepared, small_task_budget
 from vbp_asp.solver.progress import Clock, Emit
 from vbp_asp.task.elimination import eliminate_actions
 from vbp_asp.task.ground import GroundTask
@@ -61,11 +60,6 @@ STALE_HORIZONS = 2
 #: floor finds no cheaper plan.
 IMPROVE_FACTOR = 1.0
 IMPROVE_MIN = 0.05
-#: Before any horizon, mode S searches the state space of small tasks up to this
-#: many states, fewer with many candidate actions (at most SMALL_TASK_WORK / actions):
-#: a few hundredths of a second (:func:`settled_small`).
-SMALL_TASK_STATES = 5_000
-SMALL_TASK_WORK = 150_000
 
 
 def solve_s(prepared: Prepared) -> Verdict:
@@ -99,7 +93,7 @@ def settled_small(session: HorizonSession, ground: GroundTask, problem: SearchPr
     """
     if not problem.searchable:
         return None
-    found = astar(problem, budget(SMALL_TASK_STATES, SMALL_TASK_WORK, len(problem.actions)),
+    found = astar(problem, small_task_budget(problem),
                   clock.deadline)
     if found.status is SearchStatus.UNSOLVABLE:
         return SolveOutcome(Status.UNSOLVABLE, reason=unsolvable_reason(found))
@@ -235,5 +229,4 @@ def polished(task: Task, model: Model, nogoods: Nogoods = ()) -> Model:
     plan = eliminate_actions(task, model.plan)
     if len(plan) == len(model.plan) or not escapes(plan, nogoods):
         return model
-    cost = sum(task.ground_cost(task.action(step.name), step.args) for step in plan)
-    return Model(plan, (), cost)
+    return Model(plan, (), task.plan_cost(plan))

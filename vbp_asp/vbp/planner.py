@@ -46,7 +46,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
-from vbp_asp.solver.prepare import quick_refutation
+from vbp_asp.solver.prepare import refuted_quickly
 from vbp_asp.solver.solve import solve
 from vbp_asp.task.model import GroundAction, Nogoods, Task
 from vbp_asp.task.proofs import analyse_goal
@@ -217,7 +217,7 @@ def _culprit(run: _Run, view: View, offers: list[ActionOffer]) -> int:
     ``offers[i]`` is what view i was offered. Every offer MODIFY derives from a
     plan of view i allows only instances that ``offers[i]`` allows, so where
     ``view`` has no plan even under ``offers[i]`` (shown by
-    :func:`vbp_asp.solver.prepare.quick_refutation`: delete relaxation or a
+    :func:`vbp_asp.solver.prepare.refuted_quickly`: delete relaxation or a
     small exhausted state space), no plan of views i.. can help: the blame lies
     with an earlier view. The result is the last view i under whose offer
     ``view`` is not refuted that way, or -1 when it is refuted under every
@@ -226,7 +226,7 @@ def _culprit(run: _Run, view: View, offers: list[ActionOffer]) -> int:
     mode = run.modes[view.index - 1]
     for i in range(len(offers) - 1, -1, -1):
         program = view_program(run.task, view, offers[i], mode)
-        if quick_refutation(program.filtered.task, program.pins) is None:
+        if not refuted_quickly(program.filtered.task, program.pins):
             return i
     return -1
 
@@ -271,7 +271,7 @@ def _unrestricted(run: _Run, view: View, outcome: SolveOutcome,
                                      f"restriction" + (f" ({full.proof})" if full.proof else ""))
     if full.status is Status.UNSOLVABLE:
         return run.result(Status.UNSOLVABLE, [*chain, record], reason=f"full task: {full.reason}")
-    return run.result(Status.FAILED if full.status is not Status.TIMEOUT else Status.TIMEOUT,
+    return run.result(Status.TIMEOUT if full.status is Status.TIMEOUT else Status.FAILED,
                       [*chain, record], stopped=full.stopped,
                       reason=f"{why}; the full task without MODIFY's restriction: "
                              f"{full.status} ({full.reason})")
