@@ -6,7 +6,6 @@ import pytest
 
 from vbp_asp.errors import OptionError
 from vbp_asp.pddl.loader import parse_task
-from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import Status
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.options import PlanOptions, expand_modes
@@ -178,8 +177,7 @@ def test_pinned_alternatives_let_the_next_view_choose_the_device() -> None:
     task = parse_task(HEATERS, HEATERS_PROBLEM.replace("(= (heat-cost dear) 5)",
                                                        "(= (heat-cost dear) 1)"))
     views = parse_views(HEATER_VIEWS, task)
-    options = PlanOptions(modes="OO", solver=SolverOptions(pin_alternatives=True))
-    result = plan_task(task, views, options)
+    result = plan_task(task, views, PlanOptions(modes="OO", pins="union"))
     assert result.status.has_plan and result.cost == 2
     assert [str(s) for s in result.plan] == ["(switch_on dear)", "(use_heater dear pot)"]
     view1 = result.views[0]

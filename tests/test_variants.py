@@ -23,10 +23,12 @@ from vbp_asp.vbp.planner import plan_task
 VARIANTS = Path(__file__).resolve().parents[1] / "domains" / "kitchen" / "variants"
 
 #: Goals the recovering chain still misses, and why (strict xfail: a fix shows).
-MISSES = {
-    ("no_door_skill", "iced_mint_tea+toast"): "view 2 of every abstract plan grounds for "
-                                              "longer than the limit",
-}
+MISSES: dict[tuple[str, str], str] = {}
+
+#: Proven optima (seq-opt-lmcut, the folder's README) that the default chain
+#: reaches where view 1 ties the toaster with the lidded grill.
+GRILL_OPTIMA = {"toast": 8, "salty_toast": 15, "two_toasts": 13, "breadcrumbs": 10,
+                "toast+hot_milk": 16}
 
 
 def entries(expect: str) -> list[tuple[str, str]]:
@@ -58,7 +60,9 @@ def test_the_recovering_chain_solves_every_solvable_variant_goal(variant, goal) 
 def test_a_fridge_that_cannot_be_opened_fails_the_strict_chain_not_the_recovering_one() -> None:
     task, strict = run("no_door_skill", "cold_cola", chain="strict")
     assert strict.status is Status.FAILED
-    _, recovered = run("no_door_skill", "cold_cola")
+    _, widened = run("no_door_skill", "cold_cola")  # view 1's union holds the ice cubes
+    assert widened.status is Status.SOLVED and widened.cost == 7
+    _, recovered = run("no_door_skill", "cold_cola", pins="plan")
     assert recovered.status is Status.SOLVED and recovered.cost == 7
     assert recovered.backtracks >= 1
     # the failure in view 3 is refuted under view 2's own offer: back to view 1
@@ -66,6 +70,15 @@ def test_a_fridge_that_cannot_be_opened_fails_the_strict_chain_not_the_recoverin
 
 
 def test_an_alternative_of_view_one_takes_the_toaster_instead_of_the_grill() -> None:
-    _, one_shot = run("grill_toasts", "toast", alternatives=0)
-    _, with_alternative = run("grill_toasts", "toast", alternatives=1)
+    _, one_shot = run("grill_toasts", "toast", alternatives=0, pins="plan")
+    _, with_alternative = run("grill_toasts", "toast", alternatives=1, pins="plan")
     assert one_shot.cost == 11 and with_alternative.cost == 8
+
+
+@pytest.mark.parametrize("goal", sorted(GRILL_OPTIMA))
+def test_pinned_unions_reach_the_optimum_where_view_one_ties_two_devices(goal) -> None:
+    task, result = run("grill_toasts", goal)
+    assert result.status is Status.SOLVED and validate_plan(task, result.plan).valid
+    assert result.cost == GRILL_OPTIMA[goal]
+    _, plan_only = run("grill_toasts", goal, pins="plan")
+    assert plan_only.cost == GRILL_OPTIMA[goal] + 3  # open, close, open the grill's lid

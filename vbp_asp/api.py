@@ -29,10 +29,10 @@ def plan(
     seed: int = DEFAULTS.seed,
     clingo_args: tuple[str, ...] = DEFAULTS.clingo_args,
     state_limit: int = DEFAULTS.state_limit,
-    pin_alternatives: bool = DEFAULTS.pin_alternatives,
     chain: str = _RUN.chain,
     backtracks: int = _RUN.backtracks,
     alternatives: int = _RUN.alternatives,
+    pins: str = _RUN.pins,
     on_view: ViewCallback | None = None,
 ) -> PlanResult:
     """Plan ``task`` with the given views (None: one view with every predicate).
@@ -40,17 +40,19 @@ def plan(
     ``modes`` has one letter per view (``S`` fast, ``O`` proven minimal cost per
     view) or one letter for all views; ``timeout`` bounds the whole run in
     seconds; ``state_limit`` bounds mode O's exhaustive state-space search
-    (0: clingo's horizon proof only); with ``pin_alternatives`` MODIFY pins
-    every minimal-cost plan of a view whose state space is small; ``chain``
-    ``"recover"`` goes back over the views with nogoods (at most ``backtracks``
-    times, then the full task) and refines ``alternatives`` more abstract plans
-    of view 1 after the first complete plan, ``"strict"`` is the paper's
-    one-shot Algorithm 1 (:mod:`vbp_asp.vbp.planner`); ``on_view``
+    (0: clingo's horizon proof only); ``chain`` ``"recover"`` goes back over
+    the views with nogoods (at most ``backtracks`` times, then the full task)
+    and refines ``alternatives`` more abstract plans of view 1 after the first
+    complete plan, ``"strict"`` is the paper's one-shot Algorithm 1; ``pins``
+    says what MODIFY pins: ``"plan"`` a view's steps, ``"union"`` also the
+    other plans of the view within its cost, ``"both"`` the steps first and
+    then, where a union offered more, the unions, the cheaper plan kept
+    (:mod:`vbp_asp.vbp.planner`); ``on_view``
     is called with each view's record as soon as that view is solved, so an
     interactive caller sees the abstract plan first.
     """
     solver = SolverOptions(max_horizon=max_horizon, seed=seed, clingo_args=tuple(clingo_args),
-                           state_limit=state_limit, pin_alternatives=pin_alternatives)
+                           state_limit=state_limit)
     options = PlanOptions(modes=modes, timeout=timeout, solver=solver, chain=chain,
-                          backtracks=backtracks, alternatives=alternatives)
+                          backtracks=backtracks, alternatives=alternatives, pins=pins)
     return plan_task(task, views, options, on_view=on_view)

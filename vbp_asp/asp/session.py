@@ -27,6 +27,7 @@ import clingo
 from clingo import Function, Number
 
 from vbp_asp.asp.compiler import CompiledTask
+from vbp_asp.asp.encodings import encoding_path
 from vbp_asp.asp.grounding import (
     Grounded,
     landmark_facts,
@@ -34,7 +35,7 @@ from vbp_asp.asp.grounding import (
     order_facts,
     read_ground_task,
 )
-from vbp_asp.asp.symbols import fluent_symbol
+from vbp_asp.asp.symbols import action_symbol, fluent_symbol
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import GroundAction, Literal, Task
 
@@ -231,13 +232,65 @@ class HorizonSession:
         self._stats.shots += 1
         self._record_size()
         model = found[-1] if found else None
-        if not finished or result.interrupted:
+        if not finished or result.interrupted or result.unknown:  # unknown: solve_limit
             return ShotResult(ShotStatus.INTERRUPTED, model)
         if model is None:
             return ShotResult(ShotStatus.UNSAT, None)
         if optimize and result.exhausted:
             return ShotResult(ShotStatus.OPTIMAL, model)
         return ShotResult(ShotStatus.SAT, model)
+
+    def plan_union(self, bound: int, max_horizon: int, conflicts: int,
+                   deadline: float | None = None,
+                   extra_steps: int = 1) -> tuple[frozenset[GroundAction], bool]:
+        """Every candidate action that occurs in some plan of cost <= ``bound`` within
+        ``extra_steps`` more steps than the smallest horizon <= ``max_horizon``
+        that has such a plan, and whether that set is complete.
+
+        For a session of mode S (``exists_step.lp``); it adds and grounds the
+        ``union`` part of ``plan_union.lp`` after the steps, so it is asked
+        once per session. Each shot after the first must find a plan with an
+        action no earlier plan had.
+        ``conflicts`` bounds all shots together (a count of work, not seconds),
+        and so does the ``deadline`` (``time.monotonic()``); a shot stopped by
+        either ends the union early, incomplete."""
+        seen: set[GroundAction] = set()
+        left = conflicts
+        config = self._ctl.configuration.solve
+        try:
+            for horizon in range(1, max_horizon + 1):
+                if left <= 0 or not self.extend_to(horizon, deadline):
+                    return frozenset(), False
+                shot, left = self._limited_shot(bound, left, deadline)
+                if shot.model is not None:
+                    break
+                if shot.status is not ShotStatus.UNSAT:
+                    return frozenset(), False
+            else:
+                return frozenset(), True
+            if not self.extend_to(min(horizon + extra_steps, max_horizon), deadline):
+                return frozenset(shot.model.plan), False
+            self._ctl.add("base", [], encoding_path("plan_union.lp").read_text(encoding="utf-8"))
+            self._ground([("union", [])])
+            while shot.model is not None:
+                for action in set(shot.model.plan) - seen:
+                    seen.add(action)
+                    self._ctl.assign_external(Function("seen", [action_symbol(action)]), True)
+                if left <= 0:
+                    return frozenset(seen), False
+                shot, left = self._limited_shot(bound, left, deadline)
+            return frozenset(seen), shot.status is ShotStatus.UNSAT
+        finally:
+            config.solve_limit = "umax,umax"
+
+    def _limited_shot(self, bound: int, conflicts: int,
+                      deadline: float | None) -> tuple[ShotResult, int]:
+        """One shot for a model of cost <= ``bound`` within ``conflicts``; the
+        result and the conflicts left."""
+        self._ctl.configuration.solve.solve_limit = str(conflicts)
+        limit = None if deadline is None else deadline - time.monotonic()
+        shot = self.solve(optimize=False, bound=bound, time_limit=limit)
+        return shot, conflicts - int(self._ctl.statistics["solving"]["solvers"]["conflicts"])
 
     def plan_model(self, plan: Sequence[int]) -> Model:
         """The model of a plan found outside clingo (indices into the ground task's

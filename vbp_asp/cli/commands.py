@@ -37,10 +37,10 @@ def _plan_options(args: argparse.Namespace) -> PlanOptions:
     """The run's options from the parsed arguments (whose defaults are
     :data:`vbp_asp.solver.options.DEFAULTS`)."""
     solver = SolverOptions(max_horizon=args.max_horizon, seed=args.seed,
-                           clingo_args=args.clingo_args, state_limit=args.state_limit,
-                           pin_alternatives=args.pin_alternatives)
+                           clingo_args=args.clingo_args, state_limit=args.state_limit)
     return PlanOptions(modes=args.modes, timeout=args.timeout, solver=solver, chain=args.chain,
-                       backtracks=args.backtracks, alternatives=args.alternatives)
+                       backtracks=args.backtracks, alternatives=args.alternatives,
+                       pins=args.pins)
 
 
 def _keep_programs(keep: Path, programs: list[tuple[ViewProgram, ViewResult]],

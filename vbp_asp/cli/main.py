@@ -24,7 +24,7 @@ from vbp_asp.cli import exitcodes
 from vbp_asp.cli.deadline import interrupted_message, signal_escalation
 from vbp_asp.errors import OptionError, UnsupportedFeatureError, VbpError
 from vbp_asp.solver.options import DEFAULTS
-from vbp_asp.vbp.options import CHAINS, PlanOptions
+from vbp_asp.vbp.options import CHAINS, PINS, PlanOptions
 
 log = logging.getLogger("vbp_asp")
 
@@ -55,9 +55,12 @@ def _add_solver_options(cmd: argparse.ArgumentParser, default_modes: str) -> Non
     cmd.add_argument("--state-limit", type=_non_negative_int, default=DEFAULTS.state_limit,
                      help="states mode O's exhaustive search may visit, ~350 bytes each "
                           f"(default {DEFAULTS.state_limit}; 0: clingo's horizon proof only)")
-    cmd.add_argument("--pin-alternatives", action="store_true",
-                     help="where a view's cost is minimal and its state space small, MODIFY "
-                          "pins the steps of every plan of that cost, not only the plan's")
+    cmd.add_argument("--pins", choices=PINS, default=PlanOptions.pins,
+                     help="what MODIFY pins of a view's plan: its steps (plan, Algorithm 1), "
+                          "its steps and the other plans of the view within its cost "
+                          "(union), or the steps first and then, where a union offered "
+                          "more, the unions too, the cheaper plan kept (both); default: "
+                          "union with --chain recover, plan with --chain strict")
     cmd.add_argument("--chain", choices=CHAINS, default=PlanOptions.chain,
                      help="recover: a view without a plan sends the chain back to the view "
                           "before, with a nogood on its plan, and the full task is the last "

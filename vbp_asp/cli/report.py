@@ -21,7 +21,7 @@ def view_progress(record: ViewResult, view_count: int) -> str:
     proven = " (proven)" if out.optimal else ""
     again = (" unrestricted (full task, no MODIFY)" if record.unrestricted else
              f" alternative {record.alternative} ({record.nogoods} nogoods)"
-             if record.nogoods else "")
+             if record.nogoods else " widened (unions pinned)" if record.widened else "")
     return (f"view {record.index}/{view_count}{again} [{record.mode}] {out.status}: "
             f"{len(record.predicates)} predicates, {record.actions_offered} actions "
             f"({len(record.actions_removed)} removed, {record.actions_pinned} pinned), "
@@ -54,6 +54,7 @@ def view_json(record: ViewResult) -> dict[str, Any]:
         "alternative": record.alternative,
         "nogoods": record.nogoods,
         "unrestricted": record.unrestricted,
+        "widened": record.widened,
         "seconds": round(record.seconds, 4),
     }
 
@@ -71,7 +72,7 @@ def result_json(result: PlanResult) -> dict[str, Any]:
         "views": [view_json(record) for record in result.views],
         "backtracks": result.backtracks,
         "attempts": [{"view": r.index, "alternative": r.alternative, "nogoods": r.nogoods,
-                      "unrestricted": r.unrestricted, "status": str(r.outcome.status),
+                      "unrestricted": r.unrestricted, "widened": r.widened, "status": str(r.outcome.status),
                       "cost": r.cost, "seconds": round(r.seconds, 4)}
                      for r in result.attempts],
     }

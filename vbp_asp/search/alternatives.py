@@ -1,8 +1,7 @@
-"""Every action of some minimal-cost plan: the alternatives MODIFY may pin.
+"""Every action of some minimal-cost plan (:func:`optimal_actions`).
 
-A view's plan of minimal cost is one of possibly many; with
-``pin_alternatives`` the next view may use the steps of any of them
-(:func:`optimal_actions`). The forward part is :func:`best_first` as Dijkstra
+A view's plan of minimal cost is one of possibly many; the fewest-objects
+choice (:mod:`vbp_asp.search.fewest_objects`) picks among them. The forward part is :func:`best_first` as Dijkstra
 over the states with g + bound <= cost, without pruning (every plan counts);
 the backward part computes exact costs to the goal over the edges of that
 region.

@@ -2,9 +2,9 @@
 
 Where the strategy's plan has minimal cost (``Verdict.minimal``), a plan that
 a later view refines is replaced by the one of that cost that mentions the
-fewest objects (``refined_later``), and the steps of the other plans of that
-cost are listed (``pin_alternatives``), both from the state-space search of
-the prepared ground task. Last, every plan is checked by the independent
+fewest objects (``refined_later``; the state-space search of the prepared
+ground task). With ``pin_alternatives`` the actions of the other plans within
+the plan's cost are listed, from clingo (:func:`_alternatives`). Last, every plan is checked by the independent
 simulator (:mod:`vbp_asp.task.validate`); a plan that fails the check is an
 internal ``error``. The final outcome is built here, once, with the call's
 statistics.
@@ -14,7 +14,6 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from vbp_asp.search.alternatives import optimal_actions
 from vbp_asp.search.fewest_objects import fewest_objects
 from vbp_asp.solver.outcome import SolveOutcome, Status, Verdict
 from vbp_asp.solver.prepare import Prepared
@@ -22,20 +21,22 @@ from vbp_asp.solver.progress import log
 from vbp_asp.task.model import GroundAction, Nogoods, Task, escapes
 from vbp_asp.task.validate import ValidationReport, validate_plan
 
-#: States :func:`_alternatives` may look at (it keeps every edge: ~100 bytes each).
-ALTERNATIVE_STATES = 20_000
+#: Conflicts for all shots of one union of plans (:func:`_alternatives`): a
+#: kitchen view's union takes ~0.05 s with it; six times as many made the
+#: kitchen's median 70% slower for two cheaper variant goals.
+UNION_CONFLICTS = 500
 
 
 def finish(prepared: Prepared, verdict: Verdict) -> SolveOutcome:
     """The call's outcome from its strategy's verdict (see the module docstring)."""
     outcome, options = verdict.outcome, prepared.options
     plan, alternatives = outcome.plan, ()
-    if verdict.minimal and outcome.status.has_plan:
+    if verdict.minimal and outcome.status.has_plan and options.refined_later:
         assert outcome.cost is not None
-        if options.refined_later:
-            plan = _fewest_objects(prepared, outcome.cost, plan)
-        if options.pin_alternatives:
-            alternatives = _alternatives(prepared, outcome.cost, plan)
+        plan = _fewest_objects(prepared, outcome.cost, plan)
+    if options.pin_alternatives and outcome.status.has_plan:
+        assert outcome.cost is not None
+        alternatives = _alternatives(prepared, outcome.cost, plan)
     return _checked(prepared.task, replace(outcome, plan=plan, alternatives=alternatives,
                                            stats=prepared.stats), prepared.compiled.nogoods)
 
@@ -57,14 +58,23 @@ def _fewest_objects(prepared: Prepared, cost: int,
 
 def _alternatives(prepared: Prepared, cost: int,
                   plan: tuple[GroundAction, ...]) -> tuple[GroundAction, ...]:
-    """The steps of every other plan of cost ``cost`` (the minimum) that ``plan`` lacks."""
-    if not prepared.problem.searchable:
-        return ()
-    found = optimal_actions(prepared.problem, cost, ALTERNATIVE_STATES)
-    if found is None:
-        return ()
-    steps = {prepared.ground.actions[index] for index in found} - set(plan)
-    return tuple(sorted(steps, key=str))
+    """The actions of the other plans of cost <= ``cost`` that ``plan`` lacks.
+
+    clingo's union of the plans within the bound
+    (:meth:`vbp_asp.asp.session.HorizonSession.plan_union`) over the ∃-step
+    encoding, one step beyond the smallest makespan that has such a plan (at
+    most ``len(plan)``: a sequential plan is an ∃-step plan of that makespan):
+    at the smallest makespan alone, two actions that must follow each other
+    (toast, then crumble) hide a tie of the first one. Where the union is not
+    complete within its budget, the part found is kept: every action in it is
+    on a real plan within the bound.
+    """
+    session = prepared.session if prepared.mode == "S" else prepared.side_session("S")[0]
+    found, complete = session.plan_union(cost, len(plan), UNION_CONFLICTS,
+                                         prepared.clock.deadline)
+    log.info("union of the plans of cost <= %d: %d actions%s", cost, len(found),
+             "" if complete else " (budget reached)")
+    return tuple(sorted(found - set(plan), key=str))
 
 
 def _rejection(report: ValidationReport, outcome: SolveOutcome, nogoods: Nogoods) -> str:

@@ -37,9 +37,10 @@ class SolverOptions:
     - ``state_limit``: most states the exhaustive state-space search of mode O
       (:mod:`vbp_asp.search.prover`) may generate, about 350 bytes each, in a
       child process (0: no state-space search at all, in mode S neither).
-    - ``pin_alternatives``: when the cost found is minimal and the state space
-      small, also report the actions of every other plan of that cost
-      (``SolveOutcome.alternatives``, :func:`vbp_asp.search.alternatives.optimal_actions`).
+    - ``pin_alternatives``: also report the actions of the other plans within
+      the cost found (``SolveOutcome.alternatives``: clingo's union of plans,
+      :func:`vbp_asp.solver.finish._alternatives`); the planner sets it where
+      MODIFY pins unions.
     - ``refined_later``: a later view refines the plan (MODIFY pins its steps):
       where the cost found is minimal, return the plan of that cost that mentions
       the fewest objects (:mod:`vbp_asp.search.fewest_objects`).

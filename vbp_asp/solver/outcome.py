@@ -67,7 +67,7 @@ class SolveOutcome:
     proof: str = ""
     reason: str = ""
     stats: SolveStats = field(default_factory=SolveStats)
-    #: Steps of other plans of the same, minimal cost (``pin_alternatives``):
+    #: Steps of other plans within the plan's cost (``pin_alternatives``):
     #: MODIFY pins them for the next view too, so that view chooses among them.
     alternatives: tuple[GroundAction, ...] = ()
     stopped: Stop | None = None

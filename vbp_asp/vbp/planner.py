@@ -13,8 +13,8 @@ later view without a plan ends the run as ``failed``.
 
 ``recover`` (the default) goes back instead. When view k finds no plan under
 MODIFY's restriction, view k-1 is solved again with a *nogood*: the set of its
-ground actions that the failed plan had pinned (the plan's steps and its
-alternatives). Every plan of view k-1 must now use an action outside that set
+ground actions that the failed plan had pinned (its steps, and the union of
+its other plans where MODIFY pins unions). Every plan of view k-1 must now use an action outside that set
 (``encodings/nogoods.lp``; the state-space searches get the same rule as an
 extra goal fluent, :meth:`vbp_asp.search.problem.SearchProblem.with_nogoods`).
 A plan inside the set would give view k the same pins or fewer, and a view
@@ -25,18 +25,38 @@ k-1 runs out of plans it gets a nogood in view k-2, and so on. After
 no plan left, the full task is solved without MODIFY's restriction in the last
 view's mode; a run is ``failed`` only when that finds no plan either.
 
-After the first complete plan the chain may look for a cheaper one
+A view's cost is blind to what later views add, so where two devices,
+containers or routes tie, its plan is a coin toss. What MODIFY pins
+(``PlanOptions.pins``):
+
+- ``union`` (the recovering chain's default): the plan's steps and the actions
+  of the view's other plans within the plan's cost (clingo's union of plans,
+  :func:`vbp_asp.solver.finish._alternatives`), so the next view chooses, and
+  the last one, which sees every detail, decides. Measured against ``plan``:
+  the grill_toasts variant's 8 goals all at lama-first's cost or below (7 were
+  3 dearer), kettle_ice 3 goals cheaper and 2 dearer, pantry 3 goals 1 dearer
+  (an incomplete union in view 2 loses the choice view 1 had), the kitchen's
+  costs unchanged at +17% median time, no_door_skill's iced_mint_tea+toast solved
+  (22; it timed out); on the IPC instances with views no cost
+  higher, rovers-4 8 instead of 11.
+- ``plan``: the plan's steps only (Algorithm 1; the strict chain's default).
+- ``both``: the ``plan`` chain first; then, if some view's union offered more
+  than its plan, the chain again from that view with the unions pinned, and
+  the cheaper complete plan kept: never dearer than ``plan``, about twice its
+  time where views tie (the kitchen's median 0.92 s against 0.42 s).
+
+After the first complete plan the chain may also look for a cheaper one
 (``alternatives``): view 1 is solved again with a nogood on its plan, so that
 a different abstract plan (another device, container or route) is refined;
 the cheapest complete plan is kept. Only an alternative that ties with the
 first view-1 plan, and costs less than the best complete plan, is refined.
 It is off by default: on the kitchen catalog one alternative finds nothing
-cheaper and raises the median time by 75%; where two devices tie in view 1
-but differ in detail (the grill_toasts variant) it finds the plan without the
-detour (four goals 3 cheaper).
+cheaper and raises the median time by 75%; the pinned unions reach the same
+plans on the grill_toasts variant within one chain.
 
 Every view solved is recorded (``PlanResult.attempts``): which alternative of
-that view it was and how many nogoods it had.
+that view it was, how many nogoods it had, and whether its offer came from
+pinned unions (``widened``).
 """
 
 from __future__ import annotations
@@ -77,6 +97,13 @@ class _Run:
     started: float
     attempts: list[ViewResult]
     backtracks: int = 0
+    #: MODIFY pins the unions of the views' plans (pins "union", or "both" once widened).
+    wide: bool = False
+
+    @property
+    def unions(self) -> bool:
+        """Whether the views refined later compute the union of their plans."""
+        return self.options.pinned != "plan"
 
     def remaining(self) -> float | None:
         return None if self.deadline is None else max(0.0, self.deadline - time.monotonic())
@@ -96,8 +123,7 @@ class _Run:
                         options=replace(solver, timeout=self.remaining(),
                                         goal_analysis=view.index == 1, s_fallback=True,
                                         refined_later=refined_later,
-                                        pin_alternatives=solver.pin_alternatives
-                                        and refined_later))
+                                        pin_alternatives=self.unions and refined_later))
         if outcome.goal_proof is not None:
             outcome = replace(outcome, reason=f"view {view.index}: {outcome.reason}")
         record = ViewResult(
@@ -106,7 +132,7 @@ class _Run:
             actions_removed=program.filtered.removed_actions,
             actions_pinned=count_pinned(program.pins), outcome=outcome,
             seconds=time.monotonic() - began, alternative=len(nogoods) + 1,
-            nogoods=len(nogoods))
+            nogoods=len(nogoods), widened=self.wide and view.index > 1)
         self._report(record, program)
         return program, record
 
@@ -162,36 +188,47 @@ def plan_task(task: Task, views: ViewSpec | None = None,
     offers: list[ActionOffer] = [initial_offer(task)] * len(views)
     nogoods: list[list[frozenset[GroundAction]]] = [[] for _ in views]
     chain: list[ViewResult] = []  # the records of the views solved in the current chain
+    programs: list[ViewProgram] = []  # their programs
     best: PlanResult | None = None
     chain0_cost = 0
     extra = options.alternatives if len(views) > 1 and options.chain == "recover" else 0
+    run.wide = options.pinned == "union"
     k = 0
     while True:
         program, record = run.solve_view(views[k], offers[k], tuple(nogoods[k]))
-        chain[k:] = [record]
+        chain[k:], programs[k:] = [record], [program]
         outcome = record.outcome
         if k == 0 and best is None and outcome.cost is not None:
             chain0_cost = outcome.cost  # view 1's cost in the first complete chain
         if outcome.status.has_plan and k + 1 < len(views):
             if k == 0 and best is not None and not _worth_refining(outcome, best, chain0_cost):
                 return run.kept(best)
-            offers[k + 1] = modify(task, offers[k], program.filtered,
-                                   (*outcome.plan, *outcome.alternatives))
+            offers[k + 1] = _offer(run, offers[k], program, outcome)
             nogoods[k + 1] = []
             k += 1
             continue
         if outcome.status.has_plan:
             found = _final(run, outcome, chain)
             best = found if found.status is Status.ERROR else _better(best, found)
-            if found.status is Status.ERROR or extra <= 0 or run.out_of_time():
+            if found.status is Status.ERROR or run.out_of_time():
+                return run.kept(best)
+            widen = _widen_from(run, chain)
+            if widen is not None:
+                run.wide = True
+                offers[widen + 1] = _offer(run, offers[widen], programs[widen],
+                                           chain[widen].outcome)
+                nogoods[widen + 1] = []
+                k = widen + 1
+                continue
+            if extra <= 0:
                 return run.kept(best)
             extra -= 1
-            nogoods[0].append(_pinned(chain[0]))
+            nogoods[0].append(_pinned(run, chain[0]))
             k = 0
             continue
         # View k has no plan.
         if best is not None:
-            if k == 0 or run.backtracks >= options.backtracks or run.out_of_time():
+            if k == 0 or run.wide or run.backtracks >= options.backtracks or run.out_of_time():
                 return run.kept(best)
         elif options.chain == "strict" or (k == 0 and not nogoods[0]) \
                 or outcome.status is Status.ERROR or _time_up(run, outcome):
@@ -207,8 +244,26 @@ def plan_task(task: Task, views: ViewSpec | None = None,
                 f"view {k + 1} without MODIFY's restriction (a relaxation of the task): "
                 f"{outcome.reason}"))
         run.backtracks += 1
-        nogoods[culprit].append(_pinned(chain[culprit]))
+        nogoods[culprit].append(_pinned(run, chain[culprit]))
         k = culprit
+
+
+def _offer(run: _Run, offer: ActionOffer, program: ViewProgram,
+           outcome: SolveOutcome) -> ActionOffer:
+    """MODIFY: the next view's offer from this view's plan (and, once the chain
+    is wide, the union of its other plans within its cost)."""
+    steps = (*outcome.plan, *outcome.alternatives) if run.wide else outcome.plan
+    return modify(run.task, offer, program.filtered, steps)
+
+
+def _widen_from(run: _Run, chain: list[ViewResult]) -> int | None:
+    """With pins "both", after the first complete plan: the first view of the
+    chain whose union of plans offered actions its plan lacks, from which the
+    chain is refined again with the unions pinned (None: nothing to widen)."""
+    if run.wide or not run.unions:
+        return None
+    return next((i for i, record in enumerate(chain[:-1]) if record.outcome.alternatives),
+                None)
 
 
 def _culprit(run: _Run, view: View, offers: list[ActionOffer]) -> int:
@@ -240,9 +295,11 @@ def _worth_refining(outcome: SolveOutcome, best: PlanResult, first: int) -> bool
     return outcome.cost <= first and (best.cost is None or outcome.cost < best.cost)
 
 
-def _pinned(record: ViewResult) -> frozenset[GroundAction]:
-    """The view's ground actions its plan handed to MODIFY: steps and alternatives."""
-    return frozenset((*record.outcome.plan, *record.outcome.alternatives))
+def _pinned(run: _Run, record: ViewResult) -> frozenset[GroundAction]:
+    """The view's ground actions its plan handed to MODIFY: its steps, and once
+    the chain is wide the union of its other plans."""
+    return frozenset((*record.outcome.plan, *record.outcome.alternatives) if run.wide
+                     else record.outcome.plan)
 
 
 def _time_up(run: _Run, outcome: SolveOutcome) -> bool:

@@ -34,6 +34,8 @@ class ViewResult:
     nogoods: int = 0
     #: The recovering chain's last resort: the full task without MODIFY.
     unrestricted: bool = False
+    #: Offered what MODIFY derived from the unions of the earlier views' plans.
+    widened: bool = False
 
     @property
     def plan(self) -> tuple[GroundAction, ...]:
