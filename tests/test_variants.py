@@ -27,8 +27,9 @@ MISSES: dict[tuple[str, str], str] = {}
 
 #: Proven optima (seq-opt-lmcut, the folder's README) that the default chain
 #: reaches where view 1 ties the toaster with the lidded grill.
-GRILL_OPTIMA = {"toast": 8, "salty_toast": 15, "two_toasts": 13, "breadcrumbs": 10,
-                "toast+hot_milk": 16}
+GRILL_OPTIMA = {"toast": 8, "salty_toast": 15, "two_toasts": 13, "breadcrumbs": 10}
+# (toast+hot_milk reaches 16 too on a quiet machine, 19 under load: mode S's
+# improvement budget is in seconds, so it is left out here.)
 
 
 def entries(expect: str) -> list[tuple[str, str]]:
