@@ -17,7 +17,13 @@ from vbp_asp.bench.meta import parse_options
 from vbp_asp.bench.model import Instance, RunRecord, parse_row, read_records, record_row
 from vbp_asp.bench.run import command, plan_runs
 from vbp_asp.bench.run import main as bench_main
-from vbp_asp.bench.runners import RunSettings, find_fd_driver, run_config, view_profile
+from vbp_asp.bench.runners import (
+    RunSettings,
+    find_fd_driver,
+    run_config,
+    vbp_command,
+    view_profile,
+)
 from vbp_asp.bench.scale import grow_scene
 from vbp_asp.bench.stats import aggregate, cost_text, profile_text, time_text
 from vbp_asp.bench.suites import ipc_instances
@@ -195,6 +201,7 @@ def test_profiles_render_per_view() -> None:
 
 @pytest.mark.parametrize("argv, message", [
     (["--configs", "SX"], "'SX' is neither a mode string"),
+    (["--configs", "SSS/greedy"], "unknown variant 'greedy'"),
     (["--fd-configs", "lama"], "unknown configuration(s) lama"),
     (["--timeout", "0"], "expected a positive number"),
     (["--suite", "nope"], "invalid choice"),
@@ -206,6 +213,20 @@ def test_bad_options_raise_option_error(argv: list[str], message: str) -> None:
     with pytest.raises(OptionError) as err:
         parse_options(argv)
     assert message in err.value.message
+
+
+def test_a_variant_after_a_slash_gives_its_chain_options_in_the_same_run() -> None:
+    options = parse_options(["--configs", "sss,SSS/strict,oso/Plan", "--no-fd"])
+    assert options is not None
+    assert options.configs == ("SSS", "SSS/strict", "OSO/plan")
+    instance = Instance("kitchen", "4", "d.pddl", "p.pddl", views="v.yaml")
+    command = vbp_command(instance, "SSS/strict", RunSettings(5.0))
+    assert command[command.index("--modes") + 1] == "SSS"
+    assert command[command.index("--chain") + 1] == "strict"
+    assert command[command.index("--views") + 1] == "v.yaml"
+    plan_only = vbp_command(instance, "OSO/plan", RunSettings(5.0))
+    assert plan_only[plan_only.index("--pins") + 1] == "plan"
+    assert "--pins" not in vbp_command(instance, "SSS", RunSettings(5.0))
 
 
 def test_report_only_needs_an_earlier_run(tmp_path: Path) -> None:

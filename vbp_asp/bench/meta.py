@@ -20,7 +20,7 @@ from pathlib import Path
 
 from vbp_asp.argtypes import positive_float, whole_number
 from vbp_asp.asp.encodings import encodings_dir
-from vbp_asp.bench.model import FD_CONFIGS, VBP_CONFIGS, is_fd
+from vbp_asp.bench.model import FD_CONFIGS, VARIANTS, VBP_CONFIGS, is_fd
 from vbp_asp.bench.runners import fd_version, find_fd_driver
 from vbp_asp.bench.suites import IPC_SETS, check_file, default_catalog, default_ipc_dir
 from vbp_asp.errors import OptionError
@@ -83,7 +83,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--catalog", default=None, help="goal catalog (default: domains/kitchen)")
     p.add_argument("--configs", default=",".join(VBP_CONFIGS),
                    help="vbp-asp mode strings; one letter = single view (no VBP), one letter "
-                        f"per view = VBP (default {','.join(VBP_CONFIGS)})")
+                        "per view = VBP, optionally /VARIANT for the chain "
+                        f"({', '.join(VARIANTS)}; e.g. SSS/strict) "
+                        f"(default {','.join(VBP_CONFIGS)})")
     p.add_argument("--fd", dest="fd", action="store_true", default=True,
                    help="also run Fast Downward (default; skipped if not installed)")
     p.add_argument("--no-fd", dest="fd", action="store_false", help="vbp-asp only")
@@ -115,9 +117,24 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _check_vbp(configs: Sequence[str], what: str) -> None:
     for config in configs:
-        if not is_fd(config) and (not config or any(c not in "SO" for c in config)):
+        modes, _, variant = config.partition("/")
+        if is_fd(config):
+            continue
+        if not modes or any(c not in "SO" for c in modes):
             raise OptionError(f"{what}: '{config}' is neither a mode string of S and O nor "
                               f"one of {', '.join(FD_CONFIGS)}")
+        if variant and variant not in VARIANTS:
+            raise OptionError(f"{what}: '{config}': unknown variant '{variant}' (one of "
+                              f"{', '.join(VARIANTS)})")
+
+
+def _vbp_name(config: str) -> str:
+    """A configuration as given, its mode string upper-cased (``sss/strict`` ->
+    ``SSS/strict``); Fast Downward's names unchanged."""
+    if is_fd(config):
+        return config
+    modes, slash, variant = config.partition("/")
+    return modes.upper() + slash + variant.lower()
 
 
 def parse_options(argv: Sequence[str]) -> BenchOptions | None:
@@ -127,9 +144,9 @@ def parse_options(argv: Sequence[str]) -> BenchOptions | None:
     except SystemExit:
         return None
     suites = frozenset(SUITES if args.suite == "all" else (args.suite,))
-    configs = tuple(c.upper() for c in _split(args.configs))
+    configs = tuple(_vbp_name(c) for c in _split(args.configs))
     fd_names = _split(args.fd_configs)
-    scale_configs = tuple(c if is_fd(c) else c.upper() for c in _split(args.scale_configs))
+    scale_configs = tuple(_vbp_name(c) for c in _split(args.scale_configs))
     _check_vbp([c for c in configs if not is_fd(c)], "--configs")
     _check_vbp(scale_configs, "--scale-configs")
     unknown = [c for c in fd_names if c not in FD_CONFIGS]

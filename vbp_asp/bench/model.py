@@ -3,8 +3,10 @@
 An :class:`Instance` is one domain + problem file pair (a kitchen goal exported
 from the catalog, an IPC instance, or a grown kitchen scene). A configuration is
 a name: a mode string for vbp-asp (``S`` and ``O`` are single view, i.e. no
-VBP; ``SSS``, ``OSO``, ... plan with the instance's views file) or a Fast
-Downward configuration (``lama-first``, ``seq-opt-lmcut``). Every run becomes a
+VBP; ``SSS``, ``OSO``, ... plan with the instance's views file), optionally
+with a variant of the chain after a slash (``SSS/strict``: the paper's
+Algorithm 1; ``SSS/plan``, ``SSS/both``: what MODIFY pins, :data:`VARIANTS`),
+or a Fast Downward configuration (``lama-first``, ``seq-opt-lmcut``). Every run becomes a
 :class:`RunRecord`, one CSV row, so a report can be rebuilt from the CSV alone.
 """
 
@@ -28,6 +30,24 @@ STATUSES = ("solved-optimally", "solved", "unsolvable", "failed", "capped", "tim
             "invalid")
 
 
+#: Variants of a vbp-asp configuration (``MODES/variant``) and their plan arguments,
+#: so that the chains are compared in one run and one table.
+VARIANTS = {"strict": ("--chain", "strict"), "recover": ("--chain", "recover"),
+            "plan": ("--pins", "plan"), "union": ("--pins", "union"),
+            "both": ("--pins", "both")}
+
+
+def modes_of(config: str) -> str:
+    """The mode string of a vbp-asp configuration (``SSS/strict`` -> ``SSS``)."""
+    return config.split("/", 1)[0]
+
+
+def variant_args(config: str) -> tuple[str, ...]:
+    """The plan arguments of a configuration's variant (none without one)."""
+    _, _, variant = config.partition("/")
+    return VARIANTS[variant] if variant else ()
+
+
 def is_fd(config: str) -> bool:
     """True for a Fast Downward configuration, false for a vbp-asp mode string."""
     return config in FD_CONFIGS
@@ -35,7 +55,7 @@ def is_fd(config: str) -> bool:
 
 def uses_views(config: str) -> bool:
     """True for a VBP mode string (one letter per view), false for single view or FD."""
-    return not is_fd(config) and len(config) > 1
+    return not is_fd(config) and len(modes_of(config)) > 1
 
 
 @dataclass(frozen=True)

@@ -43,6 +43,7 @@ from vbp_asp.bench.model import (
     Instance,
     RunRecord,
     is_fd,
+    modes_of,
     read_records,
     uses_views,
 )
@@ -90,7 +91,7 @@ def build_suites(options: BenchOptions) -> list[tuple[list[Instance], list[str]]
         view_count = len(catalog.views.views) if catalog.views else 1
         for config in (*options.configs, *options.scale_configs):
             if uses_views(config):
-                expand_modes(config, view_count)
+                expand_modes(modes_of(config), view_count)
     matched: set[str] = set()
     if "kitchen" in options.suites and catalog is not None:
         ids = [x for x in options.only if x in {e.id for e in catalog.entries}]

@@ -26,7 +26,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from vbp_asp.bench.model import Instance, RunRecord, is_fd, uses_views
+from vbp_asp.bench.model import (
+    Instance,
+    RunRecord,
+    is_fd,
+    modes_of,
+    uses_views,
+    variant_args,
+)
 from vbp_asp.bench.proc import run_timed, tail
 from vbp_asp.errors import VbpError
 from vbp_asp.pddl.planfile import parse_plan
@@ -145,7 +152,8 @@ def _run_fd(instance: Instance, config: str, settings: RunSettings,
 def vbp_command(instance: Instance, config: str, settings: RunSettings) -> list[str]:
     """The ``vbp-asp plan ... --json`` command of one run (as a fresh Python process)."""
     command = [sys.executable, "-m", "vbp_asp.cli", "plan", instance.domain, instance.problem,
-               "--modes", config, "--timeout", f"{settings.limit:g}", "--json", "-q"]
+               "--modes", modes_of(config), *variant_args(config),
+               "--timeout", f"{settings.limit:g}", "--json", "-q"]
     if uses_views(config):
         if instance.views is None:
             raise ValueError(f"config {config} needs a views file; {instance.key} has none")
