@@ -229,6 +229,14 @@ def test_a_variant_after_a_slash_gives_its_chain_options_in_the_same_run() -> No
     assert "--pins" not in vbp_command(instance, "SSS", RunSettings(5.0))
 
 
+def test_a_fast_downward_name_among_the_configs_is_a_fast_downward_config() -> None:
+    options = parse_options(["--configs", "oso,lama-first", "--fd-configs", ""])
+    assert options is not None and options.configs == ("OSO",)
+    assert options.fd_configs == (("lama-first",) if find_fd_driver() else ())
+    no_fd = parse_options(["--configs", "OSO,lama-first", "--no-fd"])
+    assert no_fd is not None and no_fd.configs == ("OSO",) and no_fd.fd_configs == ()
+
+
 def test_report_only_needs_an_earlier_run(tmp_path: Path) -> None:
     with pytest.raises(OptionError, match="--report-only needs"):
         bench_main(["--report-only", "--out", str(tmp_path / "empty")])

@@ -144,8 +144,10 @@ def parse_options(argv: Sequence[str]) -> BenchOptions | None:
     except SystemExit:
         return None
     suites = frozenset(SUITES if args.suite == "all" else (args.suite,))
-    configs = tuple(_vbp_name(c) for c in _split(args.configs))
-    fd_names = _split(args.fd_configs)
+    named = [_vbp_name(c) for c in _split(args.configs)]
+    configs = tuple(c for c in named if not is_fd(c))
+    # A Fast Downward name among --configs is one more FD configuration.
+    fd_names = tuple(dict.fromkeys([*_split(args.fd_configs), *(c for c in named if is_fd(c))]))
     scale_configs = tuple(_vbp_name(c) for c in _split(args.scale_configs))
     _check_vbp([c for c in configs if not is_fd(c)], "--configs")
     _check_vbp(scale_configs, "--scale-configs")
