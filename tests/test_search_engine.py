@@ -166,19 +166,28 @@ def test_astar_finds_the_brute_force_optimum_on_random_tasks() -> None:
             assert astar(problems[0], 10**5, prune=False).states == len(dijkstra(task))
 
 
-def test_optimal_actions_are_the_union_of_the_enumerated_cheapest_plans() -> None:
-    rng, compared = random.Random(5), 0
-    while compared < 150:
+def enumerated_tasks(seed: int, count: int
+                     ) -> Iterator[tuple[GroundTask, int, list[tuple[int, ...]]]]:
+    """``count`` solvable tiny tasks with their optimum and every cheapest plan
+    (tasks with too many cheapest plans to enumerate are skipped)."""
+    rng, found = random.Random(seed), 0
+    while found < count:
         task = tiny_task(rng)
         best = optimum(task)
         if best is None:
             continue
         try:
-            union = {index for plan in cheapest_plans(task, best) for index in plan}
+            plans = list(cheapest_plans(task, best))
         except OverflowError:
             continue
+        yield task, best, plans
+        found += 1
+
+
+def test_optimal_actions_are_the_union_of_the_enumerated_cheapest_plans() -> None:
+    for task, best, plans in enumerated_tasks(5, 150):
+        union = {index for plan in plans for index in plan}
         assert optimal_actions(SearchProblem.of(task), best, 10**5) == union, task
-        compared += 1
 
 
 def objects_of(task: GroundTask, plan: tuple[int, ...]) -> int:
@@ -186,16 +195,9 @@ def objects_of(task: GroundTask, plan: tuple[int, ...]) -> int:
 
 
 def test_fewest_objects_is_minimal_among_the_cheapest_plans() -> None:
-    rng, compared, improved = random.Random(9), 0, 0
-    while compared < 150:
-        task = tiny_task(rng)
-        best = optimum(task)
-        if best is None:
-            continue
-        try:
-            fewest = min(objects_of(task, plan) for plan in cheapest_plans(task, best))
-        except OverflowError:
-            continue
+    improved = 0
+    for task, best, plans in enumerated_tasks(9, 150):
+        fewest = min(objects_of(task, plan) for plan in plans)
         plan = astar(SearchProblem.of(task), 10**5).plan
         chosen = fewest_objects(task, SearchProblem.of(task), best, plan)
         if chosen is None:
@@ -205,7 +207,6 @@ def test_fewest_objects_is_minimal_among_the_cheapest_plans() -> None:
             assert is_goal(task, frozenset(state)) and cost == best, task
             assert objects_of(task, chosen) == fewest < objects_of(task, plan), task
             improved += 1
-        compared += 1
     assert improved > 5
 
 

@@ -117,9 +117,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _check_vbp(configs: Sequence[str], what: str) -> None:
     for config in configs:
-        modes, _, variant = config.partition("/")
         if is_fd(config):
             continue
+        modes, _, variant = config.partition("/")
         if not modes or any(c not in "SO" for c in modes):
             raise OptionError(f"{what}: '{config}' is neither a mode string of S and O nor "
                               f"one of {', '.join(FD_CONFIGS)}")
@@ -149,7 +149,7 @@ def parse_options(argv: Sequence[str]) -> BenchOptions | None:
     # A Fast Downward name among --configs is one more FD configuration.
     fd_names = tuple(dict.fromkeys([*_split(args.fd_configs), *(c for c in named if is_fd(c))]))
     scale_configs = tuple(_vbp_name(c) for c in _split(args.scale_configs))
-    _check_vbp([c for c in configs if not is_fd(c)], "--configs")
+    _check_vbp(configs, "--configs")
     _check_vbp(scale_configs, "--scale-configs")
     unknown = [c for c in fd_names if c not in FD_CONFIGS]
     if unknown:

@@ -58,7 +58,6 @@ class PlanOptions:
         if self.backtracks < 0 or self.alternatives < 0:
             raise OptionError("backtracks and alternatives must be >= 0")
 
-
     @property
     def pinned(self) -> str:
         """What MODIFY pins in this run (``pins``, or the chain's own)."""

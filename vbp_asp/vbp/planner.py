@@ -189,6 +189,7 @@ def plan_task(task: Task, views: ViewSpec | None = None,
     nogoods: list[list[frozenset[GroundAction]]] = [[] for _ in views]
     chain: list[ViewResult] = []  # the records of the views solved in the current chain
     programs: list[ViewProgram] = []  # their programs
+    handed: list[tuple[GroundAction, ...]] = []  # what each of them handed to MODIFY
     best: PlanResult | None = None
     chain0_cost = 0
     extra = options.alternatives if len(views) > 1 and options.chain == "recover" else 0
@@ -196,14 +197,14 @@ def plan_task(task: Task, views: ViewSpec | None = None,
     k = 0
     while True:
         program, record = run.solve_view(views[k], offers[k], tuple(nogoods[k]))
-        chain[k:], programs[k:] = [record], [program]
         outcome = record.outcome
+        chain[k:], programs[k:], handed[k:] = [record], [program], [_handed(run, outcome)]
         if k == 0 and best is None and outcome.cost is not None:
             chain0_cost = outcome.cost  # view 1's cost in the first complete chain
         if outcome.status.has_plan and k + 1 < len(views):
             if k == 0 and best is not None and not _worth_refining(outcome, best, chain0_cost):
                 return run.kept(best)
-            offers[k + 1] = _offer(run, offers[k], program, outcome)
+            offers[k + 1] = modify(task, offers[k], program.filtered, handed[k])
             nogoods[k + 1] = []
             k += 1
             continue
@@ -215,15 +216,16 @@ def plan_task(task: Task, views: ViewSpec | None = None,
             widen = _widen_from(run, chain)
             if widen is not None:
                 run.wide = True
-                offers[widen + 1] = _offer(run, offers[widen], programs[widen],
-                                           chain[widen].outcome)
+                handed[widen] = _handed(run, chain[widen].outcome)
+                offers[widen + 1] = modify(task, offers[widen], programs[widen].filtered,
+                                           handed[widen])
                 nogoods[widen + 1] = []
                 k = widen + 1
                 continue
             if extra <= 0:
                 return run.kept(best)
             extra -= 1
-            nogoods[0].append(_pinned(run, chain[0]))
+            nogoods[0].append(frozenset(handed[0]))
             k = 0
             continue
         # View k has no plan.
@@ -244,16 +246,14 @@ def plan_task(task: Task, views: ViewSpec | None = None,
                 f"view {k + 1} without MODIFY's restriction (a relaxation of the task): "
                 f"{outcome.reason}"))
         run.backtracks += 1
-        nogoods[culprit].append(_pinned(run, chain[culprit]))
+        nogoods[culprit].append(frozenset(handed[culprit]))
         k = culprit
 
 
-def _offer(run: _Run, offer: ActionOffer, program: ViewProgram,
-           outcome: SolveOutcome) -> ActionOffer:
-    """MODIFY: the next view's offer from this view's plan (and, once the chain
-    is wide, the union of its other plans within its cost)."""
-    steps = (*outcome.plan, *outcome.alternatives) if run.wide else outcome.plan
-    return modify(run.task, offer, program.filtered, steps)
+def _handed(run: _Run, outcome: SolveOutcome) -> tuple[GroundAction, ...]:
+    """What a view hands to MODIFY (and what a nogood on it forbids): its plan's
+    steps, and once the chain is wide the union of its other plans."""
+    return (*outcome.plan, *outcome.alternatives) if run.wide else outcome.plan
 
 
 def _widen_from(run: _Run, chain: list[ViewResult]) -> int | None:
@@ -293,13 +293,6 @@ def _worth_refining(outcome: SolveOutcome, best: PlanResult, first: int) -> bool
     than the best complete plan (refinements only add to it)."""
     assert outcome.cost is not None
     return outcome.cost <= first and (best.cost is None or outcome.cost < best.cost)
-
-
-def _pinned(run: _Run, record: ViewResult) -> frozenset[GroundAction]:
-    """The view's ground actions its plan handed to MODIFY: its steps, and once
-    the chain is wide the union of its other plans."""
-    return frozenset((*record.outcome.plan, *record.outcome.alternatives) if run.wide
-                     else record.outcome.plan)
 
 
 def _time_up(run: _Run, outcome: SolveOutcome) -> bool:
