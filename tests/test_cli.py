@@ -161,7 +161,7 @@ def test_kept_view_programs_reproduce_each_views_cost_with_plain_clingo(tmp_path
     keep = tmp_path / "keep"
     argv = ["plan", str(ROOT / "domains" / "kitchen" / "domain.pddl"), str(tmp_path / "4.pddl"),
             "--views", str(ROOT / "views" / "kitchen.yaml"), "--modes", "OOO", "--json", "-q",
-            "--keep-programs", str(keep)]
+            "--chain", "strict", "--keep-programs", str(keep)]
     assert main(argv) == 0
     views = json.loads(capsys.readouterr().out)["views"]
     assert [v["optimality_proven"] for v in views] == [True, True, True]
@@ -189,13 +189,13 @@ def test_kept_programs_of_a_recovered_run_hold_the_nogoods_for_plain_clingo(tmp_
     (tmp_path / "v.yaml").write_text(HEATER_VIEWS)
     keep = tmp_path / "keep"
     argv = ["plan", str(tmp_path / "d.pddl"), str(tmp_path / "p.pddl"), "--views",
-            str(tmp_path / "v.yaml"), "--modes", "OO", "--json", "-q", "--keep-programs", str(keep)]
+            str(tmp_path / "v.yaml"), "--modes", "OS", "--json", "-q", "--keep-programs", str(keep)]
     assert main(argv) == 0
     result = json.loads(capsys.readouterr().out)
     assert result["backtracks"] == 1 and result["cost"] == 6
     assert [(a["view"], a["nogoods"], a["status"]) for a in result["attempts"]] == [
         (1, 0, "solved-optimally"), (2, 0, "unsolvable"), (1, 1, "solved-optimally"),
-        (2, 0, "solved-optimally")]
+        (2, 0, "solved")]
     # the views of the returned chain keep their names; the others are numbered
     assert sorted(p.name for p in keep.glob("*.lp")) == [
         "attempt-1-view-1.lp", "attempt-2-view-2.lp", "view-1.lp", "view-2.lp"]

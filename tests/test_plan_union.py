@@ -84,8 +84,8 @@ def union_of(task: Task, bound: int,
              ) -> tuple[frozenset[GroundAction], bool, GroundTask]:
     """clingo's union with a horizon large enough for every plan within the bound."""
     session, ground = session_of(task, nogoods)
-    found, complete = session.plan_union(bound, bound, 10**6, extra_steps=bound)
-    return found, complete, ground
+    union = session.plan_union(bound, bound, 10**6, extra_steps=bound)
+    return union.actions, union.complete, ground
 
 
 @pytest.mark.parametrize("seed", range(8))
@@ -125,9 +125,9 @@ def test_a_bound_below_the_optimum_gives_an_empty_complete_union() -> None:
 def test_a_spent_budget_keeps_what_was_found_and_says_so() -> None:
     task = parse_task(RING, ring_problem(6, [(0, 3), (1, 4)], 0))
     session, ground = session_of(task)
-    found, complete = session.plan_union(14, 14, 1, extra_steps=14)
-    assert not complete
-    assert set(found) <= brute_union(ground, 14)
+    union = session.plan_union(14, 14, 1, extra_steps=14)
+    assert not union.complete
+    assert set(union.actions) <= brute_union(ground, 14)
 
 
 def tied_heaters() -> tuple[Task, object]:

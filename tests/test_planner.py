@@ -98,7 +98,12 @@ def test_the_recovering_chain_backtracks_to_the_heater_that_can_be_switched_on(m
     seen = []
     result = plan_task(task, views, PlanOptions(modes=modes, alternatives=0),
                        on_view=seen.append)
-    assert result.status is Status.SOLVED
+    # every view O: the chain (in mode S) gives the incumbent, then its
+    # optimum is proven through the views (tests/test_optimum.py)
+    proof = [r for r in seen if r.bound is not None]
+    assert bool(proof) == (modes == "OO")
+    seen = [r for r in seen if r.bound is None]
+    assert result.status is (Status.SOLVED_OPTIMALLY if modes == "OO" else Status.SOLVED)
     assert [str(s) for s in result.plan] == ["(switch_on dear)", "(use_heater dear pot)"]
     assert result.cost == 6 and validate_plan(task, result.plan).valid
     assert result.backtracks == 1 and "after 1 backtracks" in result.reason
@@ -108,12 +113,12 @@ def test_the_recovering_chain_backtracks_to_the_heater_that_can_be_switched_on(m
         (1, 1, 0), (2, 1, 0), (1, 2, 1), (2, 1, 0)]
     assert seen[1].outcome.status is Status.UNSOLVABLE
     assert [str(s) for s in seen[2].plan] == ["(use_heater dear pot)"]
-    assert result.attempts == seen and [r.index for r in result.views] == [1, 2]
+    assert result.attempts == [*seen, *proof] and [r.index for r in result.views] == [1, 2]
 
 
 def test_an_alternative_abstract_plan_as_dear_as_the_best_plan_is_not_refined() -> None:
     task, views = heaters()
-    result = plan_task(task, views, PlanOptions(modes="OO", alternatives=3))
+    result = plan_task(task, views, PlanOptions(modes="OS", alternatives=3))
     assert result.cost == 6
     # view 1 again, escaping both nogoods: both heaters, abstract cost 6 = the best
     last = result.attempts[-1]
@@ -123,7 +128,7 @@ def test_an_alternative_abstract_plan_as_dear_as_the_best_plan_is_not_refined() 
 
 def test_a_chain_without_backtracks_left_solves_the_full_task_unrestricted() -> None:
     task, views = heaters()
-    result = plan_task(task, views, PlanOptions(modes="OO", backtracks=0))
+    result = plan_task(task, views, PlanOptions(modes="SO", backtracks=0))
     # mode O on the full task: its optimum
     assert result.status is Status.SOLVED_OPTIMALLY and result.cost == 6
     assert "after 0 backtracks" in result.reason
@@ -164,7 +169,7 @@ def test_views_plan_is_valid_on_the_full_task() -> None:
     views = parse_views(HEATER_VIEWS, solvable)
     for modes in ("SS", "OO", "SO", "OS"):
         result = plan_task(solvable, views, PlanOptions(modes=modes))
-        assert result.status is Status.SOLVED, modes
+        assert result.status is (Status.SOLVED_OPTIMALLY if modes == "OO" else Status.SOLVED)
         assert validate_plan(solvable, result.plan).valid
         assert result.views[-1].plan == result.plan
     result = plan_task(solvable, views, PlanOptions(modes="OO"))

@@ -12,7 +12,7 @@ from __future__ import annotations
 from vbp_asp.solver.options import DEFAULTS, SolverOptions
 from vbp_asp.task.model import Task
 from vbp_asp.vbp.options import PlanOptions
-from vbp_asp.vbp.planner import ViewCallback, plan_task
+from vbp_asp.vbp.planner import PlanCallback, ViewCallback, plan_task
 from vbp_asp.vbp.result import PlanResult
 from vbp_asp.vbp.views import ViewSpec
 
@@ -34,11 +34,14 @@ def plan(
     alternatives: int = _RUN.alternatives,
     pins: str = _RUN.pins,
     on_view: ViewCallback | None = None,
+    on_plan: PlanCallback | None = None,
 ) -> PlanResult:
     """Plan ``task`` with the given views (None: one view with every predicate).
 
-    ``modes`` has one letter per view (``S`` fast, ``O`` proven minimal cost per
-    view) or one letter for all views; ``timeout`` bounds the whole run in
+    ``modes`` has one letter per view (``S`` fast, ``O`` proven minimal cost)
+    or one letter for all views; with every view ``O`` and the recovering chain
+    the optimum proven is the task's (:mod:`vbp_asp.vbp.optimum`), with the
+    strict chain each view's; ``timeout`` bounds the whole run in
     seconds; ``state_limit`` bounds mode O's exhaustive state-space search
     (0: clingo's horizon proof only); ``chain`` ``"recover"`` goes back over
     the views with nogoods (at most ``backtracks`` times, then the full task)
@@ -49,10 +52,12 @@ def plan(
     then, where a union offered more, the unions, the cheaper plan kept
     (:mod:`vbp_asp.vbp.planner`); ``on_view``
     is called with each view's record as soon as that view is solved, so an
-    interactive caller sees the abstract plan first.
+    interactive caller sees the abstract plan first; ``on_plan`` with each
+    complete, validated plan as soon as it exists, each cheaper than the last
+    (the run is anytime: a caller may stop waiting and keep the last).
     """
     solver = SolverOptions(max_horizon=max_horizon, seed=seed, clingo_args=tuple(clingo_args),
                            state_limit=state_limit)
     options = PlanOptions(modes=modes, timeout=timeout, solver=solver, chain=chain,
                           backtracks=backtracks, alternatives=alternatives, pins=pins)
-    return plan_task(task, views, options, on_view=on_view)
+    return plan_task(task, views, options, on_view=on_view, on_plan=on_plan)

@@ -35,7 +35,7 @@ from vbp_asp.asp.grounding import (
     order_facts,
     read_ground_task,
 )
-from vbp_asp.asp.symbols import action_symbol, fluent_symbol
+from vbp_asp.asp.symbols import action_symbol, fluent_symbol, ground_action
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import GroundAction, Literal, Task
 
@@ -61,6 +61,17 @@ class Model:
     plan: tuple[GroundAction, ...]
     steps: tuple[tuple[GroundAction, ...], ...]
     cost: int
+
+
+@dataclass(frozen=True)
+class PlanUnion:
+    """The actions of a set of plans (:meth:`HorizonSession.plan_union`):
+    ``complete`` when every plan asked for was covered, ``exists`` when there
+    is at least one such plan (the empty plan counts)."""
+
+    actions: frozenset[GroundAction]
+    complete: bool
+    exists: bool
 
 
 @dataclass(frozen=True)
@@ -240,57 +251,69 @@ class HorizonSession:
             return ShotResult(ShotStatus.OPTIMAL, model)
         return ShotResult(ShotStatus.SAT, model)
 
-    def plan_union(self, bound: int, max_horizon: int, conflicts: int,
-                   deadline: float | None = None,
-                   extra_steps: int = 1) -> tuple[frozenset[GroundAction], bool]:
+    def plan_union(self, bound: int, max_horizon: int, conflicts: int | None,
+                   deadline: float | None = None, extra_steps: int = 1) -> PlanUnion:
         """Every candidate action that occurs in some plan of cost <= ``bound`` within
         ``extra_steps`` more steps than the smallest horizon <= ``max_horizon``
-        that has such a plan, and whether that set is complete.
+        that has such a plan (``extra_steps >= max_horizon``: every plan of at
+        most ``max_horizon`` steps).
 
         For a session of mode S (``exists_step.lp``); it adds and grounds the
         ``union`` part of ``plan_union.lp`` after the steps, so it is asked
         once per session. Each shot after the first must find a plan with an
         action no earlier plan had.
-        ``conflicts`` bounds all shots together (a count of work, not seconds),
-        and so does the ``deadline`` (``time.monotonic()``); a shot stopped by
-        either ends the union early, incomplete."""
+        ``conflicts`` bounds all shots together (a count of work, not seconds;
+        None: no bound), and so does the ``deadline`` (``time.monotonic()``); a
+        shot stopped by either ends the union early, incomplete."""
         seen: set[GroundAction] = set()
         left = conflicts
         config = self._ctl.configuration.solve
         try:
             for horizon in range(1, max_horizon + 1):
-                if left <= 0 or not self.extend_to(horizon, deadline):
-                    return frozenset(), False
+                if (left is not None and left <= 0) or not self.extend_to(horizon, deadline):
+                    return PlanUnion(frozenset(), complete=False, exists=False)
                 shot, left = self._limited_shot(bound, left, deadline)
                 if shot.model is not None:
                     break
                 if shot.status is not ShotStatus.UNSAT:
-                    return frozenset(), False
+                    return PlanUnion(frozenset(), complete=False, exists=False)
             else:
-                return frozenset(), True
+                return PlanUnion(frozenset(), complete=True, exists=False)
             if not self.extend_to(min(horizon + extra_steps, max_horizon), deadline):
-                return frozenset(shot.model.plan), False
+                return PlanUnion(frozenset(shot.model.plan), complete=False, exists=True)
             self._ctl.add("base", [], encoding_path("plan_union.lp").read_text(encoding="utf-8"))
             self._ground([("union", [])])
             while shot.model is not None:
                 for action in set(shot.model.plan) - seen:
                     seen.add(action)
                     self._ctl.assign_external(Function("seen", [action_symbol(action)]), True)
-                if left <= 0:
-                    return frozenset(seen), False
+                if left is not None and left <= 0:
+                    return PlanUnion(frozenset(seen), complete=False, exists=True)
                 shot, left = self._limited_shot(bound, left, deadline)
-            return frozenset(seen), shot.status is ShotStatus.UNSAT
+            return PlanUnion(frozenset(seen), complete=shot.status is ShotStatus.UNSAT,
+                             exists=True)
         finally:
             config.solve_limit = "umax,umax"
 
-    def _limited_shot(self, bound: int, conflicts: int,
-                      deadline: float | None) -> tuple[ShotResult, int]:
-        """One shot for a model of cost <= ``bound`` within ``conflicts``; the
-        result and the conflicts left."""
-        self._ctl.configuration.solve.solve_limit = str(conflicts)
+    def _limited_shot(self, bound: int, conflicts: int | None,
+                      deadline: float | None) -> tuple[ShotResult, int | None]:
+        """One shot for a model of cost <= ``bound`` within ``conflicts`` (None: no
+        bound); the result and the conflicts left."""
+        self._ctl.configuration.solve.solve_limit = "umax" if conflicts is None else str(conflicts)
         limit = None if deadline is None else deadline - time.monotonic()
         shot = self.solve(optimize=False, bound=bound, time_limit=limit)
+        if conflicts is None:
+            return shot, None
         return shot, conflicts - int(self._ctl.statistics["solving"]["solvers"]["conflicts"])
+
+    def irrelevant_actions(self) -> frozenset[GroundAction]:
+        """The reachable actions that backward relevance dropped (``poss`` but not
+        ``candidate``): no plan needs them, but a plan may contain them."""
+        atoms = self._ctl.symbolic_atoms
+        candidates = {sa.symbol.arguments[0] for sa in atoms.by_signature("candidate", 1)}
+        return frozenset(ground_action(sa.symbol.arguments[0])
+                         for sa in atoms.by_signature("poss", 1)
+                         if sa.symbol.arguments[0] not in candidates)
 
     def plan_model(self, plan: Sequence[int]) -> Model:
         """The model of a plan found outside clingo (indices into the ground task's

@@ -11,6 +11,7 @@ import argparse
 import json
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 from vbp_asp.cli.deadline import hard_deadline
@@ -67,21 +68,23 @@ def run_plan(args: argparse.Namespace) -> int:
 
     In a real process the whole run, loading included, is watched by
     :func:`vbp_asp.cli.deadline.hard_deadline`, so ``--timeout`` holds even while
-    clingo grounds a big program.
+    clingo grounds a big program; the run is anytime, so when the watchdog
+    fires after a complete plan was found, that plan is the answer (``solved``).
     """
     started = time.monotonic()
     records: list[ViewResult] = []
+    best: list[PlanResult] = []  # the last complete plan announced
 
     def expired() -> int:
-        reason = (f"the time limit of {args.timeout:g}s ran out in view {len(records) + 1} "
-                  f"while clingo was grounding (grounding cannot be interrupted)")
-        result = PlanResult(Status.TIMEOUT, reason=reason, views=list(records),
-                            seconds=time.monotonic() - started, stopped=Stop.TIME_LIMIT)
-        if args.json:
-            print(json.dumps(result_json(result), indent=2))
-        if not args.quiet:
-            _err(f"status: timeout: {reason} ({result.seconds:.2f}s)")
-        return exitcodes.TIMEOUT
+        where = (f"the time limit of {args.timeout:g}s ran out in view {len(records) + 1} "
+                 f"while clingo was grounding (grounding cannot be interrupted)")
+        if best:
+            result = replace(best[-1], status=Status.SOLVED, seconds=time.monotonic() - started,
+                             reason=f"{where}; the best plan found before")
+        else:
+            result = PlanResult(Status.TIMEOUT, reason=where, views=list(records),
+                                seconds=time.monotonic() - started, stopped=Stop.TIME_LIMIT)
+        return _answer(args, result)
 
     with hard_deadline(args.timeout, expired, enabled=not args.in_process) as deadline:
         task = load_task(args.domain, args.problem)
@@ -97,16 +100,29 @@ def run_plan(args: argparse.Namespace) -> int:
             if not args.quiet:
                 _err(view_progress(record, len(views.views)))
 
+        def on_plan(found: PlanResult) -> None:
+            best.append(found)
+            if not args.quiet:
+                _err(f"plan: cost {found.cost}, validated on the full task, "
+                     f"{found.seconds:.2f}s")
+
         programs: list[tuple[ViewProgram, ViewResult]] = []
 
         def on_program(program: ViewProgram, record: ViewResult) -> None:
             if keep is not None:
                 programs.append((program, record))
 
-        result = plan_task(task, views, options, on_view=on_view, on_program=on_program)
+        result = plan_task(task, views, options, on_view=on_view, on_program=on_program,
+                           on_plan=on_plan)
         if keep is not None:
             _keep_programs(keep, programs, result)
         deadline.finish()
+    return _answer(args, result)
+
+
+def _answer(args: argparse.Namespace, result: PlanResult) -> int:
+    """Print ``result`` as ``plan`` does (JSON or the plan, the plan file, the
+    status line) and return its exit code."""
     if args.json:
         print(json.dumps(result_json(result), indent=2))
     if result.status.has_plan:

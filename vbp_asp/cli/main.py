@@ -44,7 +44,8 @@ _non_negative_int = whole_number(0)
 def _add_solver_options(cmd: argparse.ArgumentParser, default_modes: str) -> None:
     cmd.add_argument("--modes", default=default_modes,
                      help="one letter per view, S (fast) or O (proven minimal cost); "
-                          f"one letter for all views (default {default_modes})")
+                          f"one letter for all views (default {default_modes}); every "
+                          "view O proves the task's optimum through the views")
     cmd.add_argument("--timeout", type=positive_float, default=None,
                      help="time limit in seconds for the whole run (per goal for catalog)")
     cmd.add_argument("--max-horizon", type=_positive_int, default=DEFAULTS.max_horizon,

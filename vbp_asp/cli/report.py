@@ -14,12 +14,13 @@ from vbp_asp.vbp.result import PlanResult, ViewResult
 
 def view_progress(record: ViewResult, view_count: int) -> str:
     """One progress line for a solved (or failed) view, as printed on stderr; a
-    view solved again under nogoods (a backtrack) or the full task solved without
-    MODIFY's restriction says so."""
+    view solved again under nogoods (a backtrack), the full task solved without
+    MODIFY's restriction, or a view of the proof of the task's optimum says so."""
     out = record.outcome
     cost = "-" if out.cost is None else str(out.cost)
     proven = " (proven)" if out.optimal else ""
-    again = (" unrestricted (full task, no MODIFY)" if record.unrestricted else
+    again = (f" proof (plans of cost <= {record.bound})" if record.bound is not None else
+             " unrestricted (full task, no MODIFY)" if record.unrestricted else
              f" alternative {record.alternative} ({record.nogoods} nogoods)"
              if record.nogoods else " widened (unions pinned)" if record.widened else "")
     return (f"view {record.index}/{view_count}{again} [{record.mode}] {out.status}: "
@@ -55,6 +56,7 @@ def view_json(record: ViewResult) -> dict[str, Any]:
         "nogoods": record.nogoods,
         "unrestricted": record.unrestricted,
         "widened": record.widened,
+        "proof_bound": record.bound,
         "seconds": round(record.seconds, 4),
     }
 
@@ -72,7 +74,8 @@ def result_json(result: PlanResult) -> dict[str, Any]:
         "views": [view_json(record) for record in result.views],
         "backtracks": result.backtracks,
         "attempts": [{"view": r.index, "alternative": r.alternative, "nogoods": r.nogoods,
-                      "unrestricted": r.unrestricted, "widened": r.widened, "status": str(r.outcome.status),
+                      "unrestricted": r.unrestricted, "widened": r.widened,
+                      "proof_bound": r.bound, "status": str(r.outcome.status),
                       "cost": r.cost, "seconds": round(r.seconds, 4)}
                      for r in result.attempts],
     }

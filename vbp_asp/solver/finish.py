@@ -70,11 +70,10 @@ def _alternatives(prepared: Prepared, cost: int,
     on a real plan within the bound.
     """
     session = prepared.session if prepared.mode == "S" else prepared.side_session("S")[0]
-    found, complete = session.plan_union(cost, len(plan), UNION_CONFLICTS,
-                                         prepared.clock.deadline)
-    log.info("union of the plans of cost <= %d: %d actions%s", cost, len(found),
-             "" if complete else " (budget reached)")
-    return tuple(sorted(found - set(plan), key=str))
+    union = session.plan_union(cost, len(plan), UNION_CONFLICTS, prepared.clock.deadline)
+    log.info("union of the plans of cost <= %d: %d actions%s", cost, len(union.actions),
+             "" if union.complete else " (budget reached)")
+    return tuple(sorted(union.actions - set(plan), key=str))
 
 
 def _rejection(report: ValidationReport, outcome: SolveOutcome, nogoods: Nogoods) -> str:

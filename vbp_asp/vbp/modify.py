@@ -7,7 +7,8 @@ After view n found plan Πⁿ, view n+1 is offered
     groundings are merged, and each may be used any number of times, in any
     order;
 (b) every schema that no view so far was given to SOLVE -- FILTER removed it
-    whole in all views so far (A \\ A_C) -- unrestricted.
+    whole in all views so far (A \\ A_C) -- as the offer had it: unrestricted
+    in the paper's chain, which starts from :func:`initial_offer`.
 
 Schemas that a view was given and did not use die out, as in the paper: once in
 A_C a schema returns only through (a). (A pinned schema that the next view's
@@ -124,7 +125,8 @@ def modify(task: Task, offer: ActionOffer, filtered: FilterResult,
         used.setdefault(step.name, set()).add(binding)
     pins = {name: frozenset(groundings) for name, groundings in used.items()
             if frozenset() not in groundings}
-    never_given = frozenset(a.name for a in task.actions) - considered
+    never_given = offer.offered - considered
+    pins.update((name, offer.pins[name]) for name in never_given if name in offer.pins)
     return ActionOffer(offered=frozenset(used) | never_given, pins=pins,
                        considered=considered)
 

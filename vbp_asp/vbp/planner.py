@@ -32,31 +32,30 @@ containers or routes tie, its plan is a coin toss. What MODIFY pins
 - ``union`` (the recovering chain's default): the plan's steps and the actions
   of the view's other plans within the plan's cost (clingo's union of plans,
   :func:`vbp_asp.solver.finish._alternatives`), so the next view chooses, and
-  the last one, which sees every detail, decides. Measured against ``plan``:
-  the grill_toasts variant's 8 goals all at lama-first's cost or below (7 were
-  3 dearer), kettle_ice 3 goals cheaper and 2 dearer, pantry 3 goals 1 dearer
-  (an incomplete union in view 2 loses the choice view 1 had), the kitchen's
-  costs unchanged at +17% median time, no_door_skill's iced_mint_tea+toast solved
-  (22; it timed out); on the IPC instances with views no cost
-  higher, rovers-4 8 instead of 11.
+  the last one, which sees every detail, decides (the grill_toasts variant:
+  8 of 8 goals at lama-first's cost or below, against 1 of 8 with ``plan``).
 - ``plan``: the plan's steps only (Algorithm 1; the strict chain's default).
 - ``both``: the ``plan`` chain first; then, if some view's union offered more
   than its plan, the chain again from that view with the unions pinned, and
   the cheaper complete plan kept: never dearer than ``plan``, about twice its
   time where views tie (the kitchen's median 0.92 s against 0.42 s).
 
-After the first complete plan the chain may also look for a cheaper one
-(``alternatives``): view 1 is solved again with a nogood on its plan, so that
-a different abstract plan (another device, container or route) is refined;
-the cheapest complete plan is kept. Only an alternative that ties with the
-first view-1 plan, and costs less than the best complete plan, is refined.
-It is off by default: on the kitchen catalog one alternative finds nothing
-cheaper and raises the median time by 75%; the pinned unions reach the same
-plans on the grill_toasts variant within one chain.
+After the first complete plan the chain may also refine ``alternatives``
+more plans of view 1 (each with a nogood on the ones before), each tying with
+the first and cheaper than the best complete plan; the cheapest is kept. It
+is off by default: on the kitchen catalog it finds nothing cheaper than the
+pinned unions.
+
+With every view in mode O (and the recovering chain) the optimum is the
+task's: the chain runs in mode S for a first plan, which
+:mod:`vbp_asp.vbp.optimum` then proves optimal or improves on, through the
+views again (``solved-optimally`` only where that proof completes). The
+strict chain in mode O is Algorithm 1 with each view optimal, as in the paper.
 
 Every view solved is recorded (``PlanResult.attempts``): which alternative of
-that view it was, how many nogoods it had, and whether its offer came from
-pinned unions (``widened``).
+that view it was, how many nogoods it had, whether its offer came from
+pinned unions (``widened``), and for the proof's views the cost bound
+(``bound``).
 """
 
 from __future__ import annotations
@@ -72,15 +71,24 @@ from vbp_asp.task.model import GroundAction, Nogoods, Task
 from vbp_asp.task.proofs import analyse_goal
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.modify import ActionOffer, count_pinned, initial_offer, modify
+from vbp_asp.vbp.optimum import prove_optimum
 from vbp_asp.vbp.options import PlanOptions, expand_modes
 from vbp_asp.vbp.program import ViewProgram, view_program
 from vbp_asp.vbp.result import PlanResult, ViewResult
 from vbp_asp.vbp.views import View, ViewSpec, single_view
 
+#: The proof of the task's optimum ends at this share of the time limit: the
+#: incumbent is reported in time even where a grounding overruns the deadline.
+PROOF_SHARE = 0.9
+
 #: Called with each view's record as soon as the view is solved.
 ViewCallback = Callable[[ViewResult], None]
 #: Called with each view's program and record (``--keep-programs``).
 ProgramCallback = Callable[[ViewProgram, ViewResult], None]
+#: Called with each complete, validated plan as soon as it exists, each one
+#: cheaper than the one before (the run is anytime: the caller may stop it and
+#: keep the last).
+PlanCallback = Callable[["PlanResult"], None]
 
 
 @dataclass
@@ -94,6 +102,7 @@ class _Run:
     deadline: float | None
     on_view: ViewCallback | None
     on_program: ProgramCallback | None
+    on_plan: PlanCallback | None
     started: float
     attempts: list[ViewResult]
     backtracks: int = 0
@@ -150,6 +159,11 @@ class _Run:
         self._report(record, None)
         return record
 
+    def announce(self, found: PlanResult) -> None:
+        """Hand a new best complete plan to ``on_plan``."""
+        if self.on_plan is not None:
+            self.on_plan(self.kept(found))
+
     def kept(self, best: PlanResult) -> PlanResult:
         """The best result so far, with every attempt made up to now."""
         return replace(best, attempts=list(self.attempts), backtracks=self.backtracks,
@@ -175,16 +189,30 @@ class _Run:
 
 def plan_task(task: Task, views: ViewSpec | None = None,
               options: PlanOptions = PlanOptions(), on_view: ViewCallback | None = None,
-              on_program: ProgramCallback | None = None) -> PlanResult:
+              on_program: ProgramCallback | None = None,
+              on_plan: PlanCallback | None = None) -> PlanResult:
     """Plan ``task`` view by view (module docstring); statuses are values, never
     exceptions. ``on_view`` gets each view's record as soon as it is solved (the
-    abstract plan is ready first), ``on_program`` each view's program with it."""
+    abstract plan is ready first), ``on_program`` each view's program with it,
+    ``on_plan`` each complete plan cheaper than the ones before."""
     started = time.monotonic()
     spec = views if views is not None else single_view(task)
     modes = expand_modes(options.modes, len(spec.views))
     deadline = None if options.timeout is None else started + options.timeout
-    run = _Run(task, spec, modes, options, deadline, on_view, on_program, started, [])
-    views = spec.views
+    # Every view O, recovering: the task's optimum, from an incumbent of mode S.
+    proves = len(spec.views) > 1 and set(modes) == {"O"} and options.chain == "recover"
+    run = _Run(task, spec, "S" * len(modes) if proves else modes, options, deadline,
+               on_view, on_program, on_plan, started, [])
+    result = _chain(run)
+    if proves and result.status is Status.SOLVED and not run.out_of_time():
+        result = _proved(run, result)
+    return result
+
+
+def _chain(run: _Run) -> PlanResult:
+    """The chain over the views (module docstring), up to its best complete plan."""
+    task, options = run.task, run.options
+    views = run.spec.views
     offers: list[ActionOffer] = [initial_offer(task)] * len(views)
     nogoods: list[list[frozenset[GroundAction]]] = [[] for _ in views]
     chain: list[ViewResult] = []  # the records of the views solved in the current chain
@@ -210,6 +238,8 @@ def plan_task(task: Task, views: ViewSpec | None = None,
             continue
         if outcome.status.has_plan:
             found = _final(run, outcome, chain)
+            if found.status is not Status.ERROR and (best is None or _better(best, found) is found):
+                run.announce(found)
             best = found if found.status is Status.ERROR else _better(best, found)
             if found.status is Status.ERROR or run.out_of_time():
                 return run.kept(best)
@@ -248,6 +278,26 @@ def plan_task(task: Task, views: ViewSpec | None = None,
         run.backtracks += 1
         nogoods[culprit].append(frozenset(handed[culprit]))
         k = culprit
+
+
+def _proved(run: _Run, result: PlanResult) -> PlanResult:
+    """The chain's result after the proof of the task's optimum: proven, cheaper,
+    or as it was with the reason why the proof did not complete."""
+    assert result.cost is not None
+    before = len(run.attempts)
+    timeout = run.options.timeout
+    deadline = None if timeout is None else run.started + PROOF_SHARE * timeout
+    proof = prove_optimum(run.task, run.spec, result.cost, run.options.solver, deadline,
+                          lambda record: run._report(record, None))
+    if proof.plan:
+        result = _final(run, SolveOutcome(Status.SOLVED, plan=proof.plan, cost=proof.cost),
+                        run.attempts[before:])
+        if result.status is Status.ERROR:
+            return result
+        run.announce(result)
+    status = Status.SOLVED_OPTIMALLY if proof.proven else Status.SOLVED
+    reason = "; ".join(part for part in (result.reason, proof.reason) if part)
+    return replace(run.kept(result), status=status, reason=reason)
 
 
 def _handed(run: _Run, outcome: SolveOutcome) -> tuple[GroundAction, ...]:
@@ -317,6 +367,8 @@ def _unrestricted(run: _Run, view: View, outcome: SolveOutcome,
     full = record.outcome
     if full.status.has_plan:
         found = _final(run, full, [record])
+        if found.status is not Status.ERROR:
+            run.announce(found)
         return replace(found, reason=f"{why}; plan of the full task without MODIFY's "
                                      f"restriction" + (f" ({full.proof})" if full.proof else ""))
     if full.status is Status.UNSOLVABLE:

@@ -1,0 +1,187 @@
+"""The full task's optimum proven through the views (vbp_asp.vbp.optimum), checked
+against brute force on random ring deliveries and against Fast Downward's
+seq-opt-lmcut optima on the kitchen."""
+
+from __future__ import annotations
+
+import random
+import time
+from pathlib import Path
+
+import pytest
+
+import vbp_asp.vbp.optimum as optimum_module
+from tests.test_plan_union import RING, brute_union, ring_problem, session_of
+from vbp_asp.pddl.loader import parse_task
+from vbp_asp.solver.options import DEFAULTS
+from vbp_asp.solver.outcome import Status
+from vbp_asp.solver.union import cost_outside, relevant_actions, union_within
+from vbp_asp.task.model import GroundAction, Task
+from vbp_asp.task.validate import validate_plan
+from vbp_asp.vbp.catalog import load_catalog
+from vbp_asp.vbp.optimum import prove_optimum
+from vbp_asp.vbp.options import PlanOptions
+from vbp_asp.vbp.planner import plan_task
+from vbp_asp.vbp.program import view_program
+from vbp_asp.vbp.views import ViewSpec, parse_views
+
+KITCHEN = Path(__file__).resolve().parent.parent / "domains" / "kitchen" / "catalog.yaml"
+
+#: View 1 sees the parcels only: the robot's position is dropped, so a parcel
+#: is picked and dropped anywhere (pick and drop keep their room parameter).
+RING_VIEWS = """
+groups:
+  parcels: [at, holding, free]
+  robot: [at-robot, link]
+views:
+  - [parcels]
+  - [parcels, robot]
+"""
+
+
+def ring(seed: int) -> tuple[Task, ViewSpec, int]:
+    """A random ring delivery, its views and its optimum (brute force)."""
+    rng = random.Random(seed)
+    rooms = rng.randint(3, 5)
+    parcels = [(rng.randrange(rooms), rng.randrange(rooms)) for _ in range(rng.randint(1, 2))]
+    task = parse_task(RING, ring_problem(rooms, parcels, rng.randrange(rooms)))
+    _, ground = session_of(task)
+    best = next(b for b in range(0, 30) if brute_union(ground, b) or not ground.goal
+                or set(ground.goal) <= set(ground.init))
+    return task, parse_views(RING_VIEWS, task), best
+
+
+def prove(task: Task, views: ViewSpec, incumbent: int) -> optimum_module.Proof:
+    return prove_optimum(task, views, incumbent, DEFAULTS, time.monotonic() + 60,
+                         lambda record: None)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_incumbent_at_the_optimum_is_proven(seed: int) -> None:
+    task, views, best = ring(seed)
+    proof = prove(task, views, best)
+    assert proof.proven and proof.cost == best and proof.plan == ()
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("extra", [1, 3])
+def test_a_dear_incumbent_gives_way_to_the_proven_optimum(seed: int, extra: int) -> None:
+    task, views, best = ring(seed)
+    proof = prove(task, views, best + extra)
+    assert proof.proven and proof.cost == best
+    report = validate_plan(task, proof.plan)
+    assert report.valid and report.cost == best
+
+
+def test_a_view_whose_union_runs_out_of_budget_adds_no_pins_and_the_proof_holds(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(optimum_module, "UNION_CONFLICTS", 1)
+    task, views, best = ring(3)
+    proof = prove(task, views, best + 2)
+    assert proof.proven and proof.cost == best and validate_plan(task, proof.plan).valid
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_all_views_in_mode_o_report_the_proven_optimum(seed: int) -> None:
+    task, views, best = ring(seed)
+    result = plan_task(task, views, PlanOptions(modes="O", timeout=60))
+    assert result.status is Status.SOLVED_OPTIMALLY and result.cost == best
+    assert validate_plan(task, result.plan).valid
+    assert "optimal for the task" in result.reason
+    assert any(record.bound is not None for record in result.attempts)
+    strict = plan_task(task, views, PlanOptions(modes="O", chain="strict", timeout=60))
+    assert strict.status is Status.SOLVED  # the paper's chain claims no optimum
+
+
+@pytest.mark.parametrize("goal, cost", [("4", 8), ("5", 15), ("2", 8)])
+def test_kitchen_goals_get_seq_opt_lmcuts_optimum_proven(goal: str, cost: int) -> None:
+    catalog = load_catalog(KITCHEN)
+    entry = next(e for e in catalog.entries if e.id == goal)
+    task = catalog.task_for(entry)
+    result = plan_task(task, catalog.views, PlanOptions(modes="O", timeout=60))
+    assert result.status is Status.SOLVED_OPTIMALLY and result.cost == cost
+    assert validate_plan(task, result.plan).valid
+
+
+#: Charging is irrelevant in view 1 (nothing there needs a charged battery)
+#: but the cheap way to install one in view 2: its instances must stay offered.
+LAMP = """
+(define (domain lamp)
+  (:requirements :strips :typing :action-costs)
+  (:types battery)
+  (:predicates (charged ?b - battery) (installed ?b - battery) (lit))
+  (:functions (total-cost))
+  (:action charge :parameters (?b - battery) :precondition (and)
+    :effect (and (charged ?b) (increase (total-cost) 1)))
+  (:action install :parameters (?b - battery) :precondition (and (charged ?b))
+    :effect (and (installed ?b) (increase (total-cost) 1)))
+  (:action install_hard :parameters (?b - battery) :precondition (and)
+    :effect (and (installed ?b) (increase (total-cost) 3)))
+  (:action light :parameters (?b - battery) :precondition (and (installed ?b))
+    :effect (and (lit) (increase (total-cost) 1))))
+"""
+LAMP_PROBLEM = """
+(define (problem dark) (:domain lamp) (:objects b1 b2 - battery)
+  (:init (= (total-cost) 0)) (:goal (and (lit))) (:metric minimize (total-cost)))
+"""
+LAMP_VIEWS = """
+groups:
+  light: [charged, lit]
+  hardware: [installed]
+views:
+  - [light]
+  - [light, hardware]
+"""
+
+
+def test_an_action_irrelevant_to_a_view_but_on_the_optimum_stays_offered() -> None:
+    task = parse_task(LAMP, LAMP_PROBLEM)
+    views = parse_views(LAMP_VIEWS, task)
+    proof = prove(task, views, 4)  # install_hard, light
+    assert proof.proven and proof.cost == 3
+    assert [str(step) for step in proof.plan][-1].startswith("(light")
+
+
+def full_plans(task: Task, bound: int) -> list[tuple]:
+    """Every sequential plan of the ground task of cost <= bound (brute force)."""
+    _, ground = session_of(task)
+    plans: list[tuple] = []
+
+    def visit(state: frozenset[int], g: int, used: tuple) -> None:
+        if set(ground.goal) <= state:
+            plans.append(tuple(ground.actions[i] for i in used))
+        for i in range(len(ground.actions)):
+            if g + ground.cost[i] > bound or not set(ground.pre[i]) <= state:
+                continue
+            visit((state - set(ground.delete[i])) | set(ground.add[i]), g + ground.cost[i],
+                  (*used, i))
+
+    visit(frozenset(ground.init), 0, ())
+    return plans
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_view_ones_union_holds_every_cheaper_plan_of_the_task(seed: int) -> None:
+    task, views, best = ring(seed)
+    incumbent = best + 2
+    offer = optimum_module._relevant_offer(task, views)
+    program = view_program(task, views.views[0], offer, "O")
+    full = view_program(task, views.views[-1], offer, "O")
+    outside = cost_outside(full.filtered.task, full.pins,
+                           {a.name for a in program.filtered.task.actions})
+    assert outside is not None
+    union = union_within(program.filtered.task, program.pins, incumbent - 1 - outside,
+                         DEFAULTS, None)
+    assert union.complete and union.exists
+    kept = program.filtered.kept_parameters
+    relevant = relevant_actions(full.filtered.task, full.pins)
+    plans = [plan for plan in full_plans(task, incumbent - 1) if set(plan) <= relevant]
+    assert plans
+    for plan in plans:
+        for step in plan:
+            if step.name not in kept:
+                continue  # a step view 1 does not see (move)
+            names = [p.name for p in task.action(step.name).parameters]
+            args = dict(zip(names, step.args))
+            seen = GroundAction(step.name, tuple(args[p] for p in kept[step.name]))
+            assert seen in union.actions, (plan, seen)
