@@ -11,11 +11,12 @@ from pathlib import Path
 import pytest
 
 import vbp_asp.vbp.optimum as optimum_module
+import vbp_asp.vbp.planner as planner_module
 from tests.test_plan_union import RING, brute_union, ring_problem, session_of
 from vbp_asp.pddl.loader import parse_task
 from vbp_asp.solver.options import DEFAULTS
 from vbp_asp.solver.outcome import Status
-from vbp_asp.solver.union import cost_outside, relevant_actions, union_within
+from vbp_asp.solver.union import cost_outside, relevant_ground, union_within
 from vbp_asp.task.model import GroundAction, Task
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.catalog import load_catalog
@@ -164,17 +165,19 @@ def full_plans(task: Task, bound: int) -> list[tuple]:
 def test_view_ones_union_holds_every_cheaper_plan_of_the_task(seed: int) -> None:
     task, views, best = ring(seed)
     incumbent = best + 2
-    offer = optimum_module._relevant_offer(task, views)
+    full = view_program(task, views.views[-1], None, "O")
+    ground = relevant_ground(full.filtered.task, full.pins)
+    offer = optimum_module._offer_of(ground.actions, [full.filtered.binding(a)
+                                                      for a in ground.actions])
     program = view_program(task, views.views[0], offer, "O")
-    full = view_program(task, views.views[-1], offer, "O")
-    outside = cost_outside(full.filtered.task, full.pins,
+    outside = cost_outside(ground, range(len(ground.actions)),
                            {a.name for a in program.filtered.task.actions})
     assert outside is not None
     union = union_within(program.filtered.task, program.pins, incumbent - 1 - outside,
                          DEFAULTS, None)
     assert union.complete and union.exists
     kept = program.filtered.kept_parameters
-    relevant = relevant_actions(full.filtered.task, full.pins)
+    relevant = set(ground.actions)
     plans = [plan for plan in full_plans(task, incumbent - 1) if set(plan) <= relevant]
     assert plans
     for plan in plans:
@@ -185,3 +188,55 @@ def test_view_ones_union_holds_every_cheaper_plan_of_the_task(seed: int) -> None
             args = dict(zip(names, step.args))
             seen = GroundAction(step.name, tuple(args[p] for p in kept[step.name]))
             assert seen in union.actions, (plan, seen)
+
+
+def solvable_by_search(task: Task) -> bool:
+    """Exhaustive breadth-first search of the ground task (tiny tasks only)."""
+    _, ground = session_of(task)
+    start = frozenset(ground.init)
+    seen, frontier = {start}, [start]
+    while frontier:
+        state = frontier.pop()
+        if set(ground.goal) <= state:
+            return True
+        for i in range(len(ground.actions)):
+            if set(ground.pre[i]) <= state:
+                after = (state - set(ground.delete[i])) | set(ground.add[i])
+                if after not in seen:
+                    seen.add(after)
+                    frontier.append(after)
+    return False
+
+
+def broken_ring(seed: int) -> Task:
+    """Rooms joined by random one-way links: view 1 (no robot) often delivers
+    where the robot cannot go, so view 2 fails and the chain backtracks."""
+    rng = random.Random(seed)
+    rooms = rng.randint(3, 5)
+    links = " ".join(f"(link r{a} r{b})" for a in range(rooms) for b in range(rooms)
+                     if a != b and rng.random() < 0.3)
+    parcels = [(rng.randrange(rooms), rng.randrange(rooms)) for _ in range(rng.randint(1, 2))]
+    objects = " ".join(f"r{i}" for i in range(rooms)) + " - room " + \
+        " ".join(f"p{i}" for i in range(len(parcels))) + " - parcel"
+    init = " ".join(f"(at p{i} r{a})" for i, (a, _) in enumerate(parcels))
+    goal = " ".join(f"(at p{i} r{b})" for i, (_, b) in enumerate(parcels))
+    return parse_task(RING, f"(define (problem broken) (:domain ring) (:objects {objects}) "
+                            f"(:init (at-robot r{rng.randrange(rooms)}) (free) {links} {init}) "
+                            f"(:goal (and {goal})))")
+
+
+@pytest.mark.parametrize("seed", range(12))
+@pytest.mark.parametrize("backjumps", [True, False])
+def test_an_unsolvable_answer_of_the_views_is_a_proof(seed: int, backjumps: bool,
+                                                      monkeypatch: pytest.MonkeyPatch) -> None:
+    if not backjumps:  # every failure goes back one view, until view 1 runs out of plans
+        monkeypatch.setattr(planner_module, "refuted_quickly", lambda task, pins: False)
+    task = broken_ring(seed)
+    views = parse_views(RING_VIEWS, task)
+    result = plan_task(task, views, PlanOptions(timeout=60, backtracks=50))
+    truth = solvable_by_search(task)
+    assert result.status.has_plan == truth, result.reason
+    if result.status.has_plan:
+        assert validate_plan(task, result.plan).valid
+    else:
+        assert result.status is Status.UNSOLVABLE

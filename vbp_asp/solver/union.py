@@ -15,8 +15,9 @@ The recovering planner proves the full task's optimum through its views
   the actions of every plan within the bound -- what MODIFY may pin without
   losing one of them.
 - :func:`cost_outside`: a lower bound on what the steps of any plan *outside*
-  a set of schemas cost: LM-cut (admissible) on the task with those schemas'
-  actions made free.
+  a set of schemas cost: LM-cut (admissible) on the ground task with those
+  schemas' actions made free, restricted to the actions still allowed (no
+  grounding per question: the ground task is read once, :func:`relevant_ground`).
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ from vbp_asp.asp.session import HorizonSession, SolveStats
 from vbp_asp.search.lmcut import lmcut_of
 from vbp_asp.solver.prepare import arguments
 from vbp_asp.solver.options import SolverOptions
+from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import GroundAction, Pins, Task
 
 
@@ -73,21 +75,23 @@ def union_within(task: Task, pins: Pins | None, bound: int, options: SolverOptio
                  complete=found.complete, why="" if found.complete else "out of budget")
 
 
-def cost_outside(task: Task, pins: Pins | None, schemas: Collection[str]) -> int | None:
-    """A lower bound on the cost of the steps of ``task``'s plans (under ``pins``)
-    whose schema is not in ``schemas``; None when no plan exists even so."""
-    compiled = compile_task(task, pins)
-    if compiled.false_static_goals:
-        return None
-    session = HorizonSession(compiled, encoding_files("S"), [], SolveStats(), size_stats=False)
-    ground = session.ground_base()
-    free = tuple(0 if action.name in schemas else cost
-                 for action, cost in zip(ground.actions, ground.cost))
-    return lmcut_of(dataclasses.replace(ground, cost=free)).value
+def cost_outside(ground: GroundTask, allowed: Collection[int],
+                 schemas: Collection[str]) -> int | None:
+    """A lower bound on the cost of the steps whose schema is not in ``schemas``
+    in every plan of ``ground`` that uses only the ``allowed`` actions (indices);
+    None when no such plan exists even so."""
+    keep = sorted(allowed)
+    sub = dataclasses.replace(
+        ground, actions=tuple(ground.actions[i] for i in keep),
+        pre=tuple(ground.pre[i] for i in keep), npre=tuple(ground.npre[i] for i in keep),
+        add=tuple(ground.add[i] for i in keep), delete=tuple(ground.delete[i] for i in keep),
+        cost=tuple(0 if ground.actions[i].name in schemas else ground.cost[i] for i in keep))
+    return lmcut_of(sub).value
 
 
-def relevant_actions(task: Task, pins: Pins | None) -> frozenset[GroundAction]:
-    """The reachable actions of ``task`` (under ``pins``) that backward relevance keeps."""
+def relevant_ground(task: Task, pins: Pins | None) -> GroundTask:
+    """The ground task of ``task`` (under ``pins``): its reachable actions that
+    backward relevance keeps."""
     session = HorizonSession(compile_task(task, pins), encoding_files("S"), [], SolveStats(),
                              size_stats=False)
-    return frozenset(session.ground_base().actions)
+    return session.ground_base()

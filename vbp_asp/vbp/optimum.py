@@ -26,8 +26,9 @@ view by view:
 3. the last view (every predicate) is solved in mode O under the pins: its
    optimum, if below U, is the task's optimum; if it has no plan below U, U is.
 
-Step 1 gets ``CHECK_SHARE`` of the time left (a limit: it only decides whether
-the proof ends early). On the kitchen catalog it proves goals 4, 2, 0, 5 and
+Steps 1 and 2 each get ``CHECK_SHARE`` of the time left (limits: they decide
+how soon the proof ends and how much the last view sees, not which cost it
+proves). On the kitchen catalog it proves goals 4, 2, 0, 5 and
 0+2 in view 2 and goal 1 in the last view. Where the time limit ends the last
 view first, the incumbent (or a cheaper plan the last view found) stays
 ``solved`` and the reason says so.
@@ -36,14 +37,15 @@ view first, the incumbent (or a cheaper plan the last view found) stays
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status
 from vbp_asp.solver.solve import solve
-from vbp_asp.solver.union import cost_outside, relevant_actions, union_within
+from vbp_asp.solver.union import cost_outside, relevant_ground, union_within
 from vbp_asp.task.model import GroundAction, Task
+from vbp_asp.vbp.filter import FilterResult
 from vbp_asp.vbp.modify import ActionOffer, count_pinned, initial_offer, modify
 from vbp_asp.vbp.program import ViewProgram, view_program
 from vbp_asp.vbp.result import ViewResult
@@ -53,8 +55,8 @@ from vbp_asp.vbp.views import View, ViewSpec
 #: for the kitchen's view 1; a union of view 2 at a long horizon seldom
 #: completes in 20 s, and the view is then passed over.
 UNION_CONFLICTS = 5_000
-#: Share of the time left for one view's optimum (step 1).
-CHECK_SHARE = 0.25
+#: Share of the time left for one view's optimum (step 1), and for its union (step 2).
+CHECK_SHARE = 0.5
 
 
 @dataclass(frozen=True)
@@ -115,14 +117,19 @@ def prove_optimum(task: Task, spec: ViewSpec, incumbent: int, solver: SolverOpti
     """Prove ``incumbent`` optimal for ``task`` or find the optimum (module
     docstring); ``on_view`` gets one record per view solved."""
     prover = _Prover(task, spec, incumbent, solver, deadline, on_view)
-    offer = _relevant_offer(task, spec)
+    full = view_program(task, spec.views[-1], initial_offer(task), "O")
+    ground = relevant_ground(full.filtered.task, full.pins)
+    bindings = [_binding(full.filtered, action) for action in ground.actions]
+    offer = _offer_of(ground.actions, bindings)
     for view in spec.views[:-1]:
         if prover.out_of_time():
             return prover.unfinished(f"out of time before view {view.index}")
         began = time.monotonic()
         program = view_program(task, view, offer, "O")
-        full = view_program(task, spec.views[-1], offer, "O")
-        outside = cost_outside(full.filtered.task, full.pins,
+        allows = _Allows(offer)
+        allowed = [i for i, (action, binding) in enumerate(zip(ground.actions, bindings))
+                   if allows(action.name, binding)]
+        outside = cost_outside(ground, allowed,
                                {action.name for action in program.filtered.task.actions})
         if outside is None:
             return prover.proven(view.index, "the task has no plan under these pins")
@@ -137,8 +144,10 @@ def prove_optimum(task: Task, spec: ViewSpec, incumbent: int, solver: SolverOpti
             return prover.proven(view.index, f"its optimum {least.cost} exceeds {why}")
         if prover.out_of_time():
             return prover.unfinished(f"out of time in view {view.index}")
+        share = prover.left(CHECK_SHARE)
         union = union_within(program.filtered.task, program.pins, bound, solver,
-                             deadline, UNION_CONFLICTS)
+                             None if share is None else time.monotonic() + share,
+                             UNION_CONFLICTS)
         pinned = (f"{len(union.actions)} actions in its plans of cost <= {bound} pinned"
                   if union.complete else f"the union of its plans of cost <= {bound}: "
                                          f"{union.why}, nothing pinned")
@@ -174,14 +183,44 @@ def _last_view(prover: _Prover, offer: ActionOffer) -> Proof:
                  f"plan: {outcome.status} ({outcome.reason})")
 
 
-def _relevant_offer(task: Task, spec: ViewSpec) -> ActionOffer:
+def _offer_of(actions: Sequence[GroundAction],
+              bindings: Sequence[frozenset[tuple[str, str]]]) -> ActionOffer:
     """The task's relevant actions (``relevance.lp`` on the full task), pinned, no
     schema considered yet: a plan cheaper than the incumbent keeps its relevant
     part, cheaper still."""
-    full = view_program(task, spec.views[-1], initial_offer(task), "O")
     pins: dict[str, set[frozenset[tuple[str, str]]]] = {}
-    for action in relevant_actions(full.filtered.task, full.pins):
-        pins.setdefault(action.name, set()).add(full.filtered.binding(action))
+    for action, binding in zip(actions, bindings):
+        pins.setdefault(action.name, set()).add(binding)
     return ActionOffer(offered=frozenset(pins), pins={
         name: frozenset(groundings) for name, groundings in pins.items()
         if frozenset() not in groundings})
+
+
+def _binding(filtered: FilterResult, action: GroundAction) -> frozenset[tuple[str, str]]:
+    """``filtered.binding(action)`` without its checks (a ground action of the task
+    fits it): ~1 ms a call there, too much for every action of a task."""
+    bound = filtered.bound_parameters[action.name]
+    return frozenset((p, o) for p, o in zip(filtered.kept_parameters[action.name], action.args)
+                     if p in bound)
+
+
+class _Allows:
+    """Whether an offer allows the full task's action of a schema with a binding:
+    its pins indexed by the parameters they bind, so that each question is a
+    few set lookups, not a scan of every pin."""
+
+    def __init__(self, offer: ActionOffer) -> None:
+        self.offered = offer.offered
+        self.pins: dict[str, dict[frozenset[str], set[frozenset[tuple[str, str]]]]] = {}
+        for schema, groundings in offer.pins.items():
+            by_keys = self.pins.setdefault(schema, {})
+            for grounding in groundings:
+                by_keys.setdefault(frozenset(p for p, _ in grounding), set()).add(grounding)
+
+    def __call__(self, schema: str, binding: frozenset[tuple[str, str]]) -> bool:
+        if schema not in self.offered:
+            return False
+        by_keys = self.pins.get(schema)
+        return by_keys is None or any(
+            frozenset(pair for pair in binding if pair[0] in keys) in groundings
+            for keys, groundings in by_keys.items())

@@ -19,8 +19,9 @@ its other plans where MODIFY pins unions). Every plan of view k-1 must now use a
 extra goal fluent, :meth:`vbp_asp.search.problem.SearchProblem.with_nogoods`).
 A plan inside the set would give view k the same pins or fewer, and a view
 whose task only lost actions has no plan either; so where view k's failure was
-a proof (``unsolvable`` under the pins), the nogood loses no plan. When view
-k-1 runs out of plans it gets a nogood in view k-2, and so on. After
+a proof (``unsolvable`` under the pins), the nogood loses no plan, and where
+every nogood is such a proof, view 1 without a plan left proves the task
+unsolvable. When view k-1 runs out of plans it gets a nogood in view k-2, and so on. After
 ``backtracks`` backtracks (a count of work, not seconds), or when view 1 has
 no plan left, the full task is solved without MODIFY's restriction in the last
 view's mode; a run is ``failed`` only when that finds no plan either.
@@ -85,9 +86,7 @@ PROOF_SHARE = 0.9
 ViewCallback = Callable[[ViewResult], None]
 #: Called with each view's program and record (``--keep-programs``).
 ProgramCallback = Callable[[ViewProgram, ViewResult], None]
-#: Called with each complete, validated plan as soon as it exists, each one
-#: cheaper than the one before (the run is anytime: the caller may stop it and
-#: keep the last).
+#: Called with each complete, validated plan cheaper than the last (anytime).
 PlanCallback = Callable[["PlanResult"], None]
 
 
@@ -108,6 +107,8 @@ class _Run:
     backtracks: int = 0
     #: MODIFY pins the unions of the views' plans (pins "union", or "both" once widened).
     wide: bool = False
+    #: Every nogood so far came from a proof that a view has no plan (module docstring).
+    exact: bool = True
 
     @property
     def unions(self) -> bool:
@@ -148,7 +149,7 @@ class _Run:
     def solve_unrestricted(self) -> ViewResult:
         """The last resort: the full task in the last view's mode, no MODIFY."""
         began = time.monotonic()
-        mode = self.modes[-1]
+        mode = expand_modes(self.options.modes, len(self.spec.views))[-1]  # as asked
         outcome = solve(self.task, mode, options=replace(
             self.options.solver, timeout=self.remaining(), goal_analysis=True,
             s_fallback=True, refined_later=False, pin_alternatives=False))
@@ -160,8 +161,7 @@ class _Run:
         return record
 
     def announce(self, found: PlanResult) -> None:
-        """Hand a new best complete plan to ``on_plan``."""
-        if self.on_plan is not None:
+        if self.on_plan is not None:  # a new best complete plan
             self.on_plan(self.kept(found))
 
     def kept(self, best: PlanResult) -> PlanResult:
@@ -265,6 +265,10 @@ def _chain(run: _Run) -> PlanResult:
         elif options.chain == "strict" or (k == 0 and not nogoods[0]) \
                 or outcome.status is Status.ERROR or _time_up(run, outcome):
             return _no_plan(run, views[k], outcome, chain)
+        elif k == 0 and outcome.status is Status.UNSOLVABLE and run.exact:
+            return run.result(Status.UNSOLVABLE, chain, reason=(
+                f"view 1 has no plan left, each nogood a proof that a later view has none "
+                f"({run.backtracks} backtracks); view 1: {outcome.reason}"))
         elif k == 0 or run.backtracks >= options.backtracks:
             return _unrestricted(run, views[k], outcome, chain)
         culprit = _culprit(run, views[k], offers[:k]) if outcome.status is Status.UNSOLVABLE \
@@ -276,6 +280,7 @@ def _chain(run: _Run) -> PlanResult:
                 f"view {k + 1} without MODIFY's restriction (a relaxation of the task): "
                 f"{outcome.reason}"))
         run.backtracks += 1
+        run.exact = run.exact and outcome.status is Status.UNSOLVABLE
         nogoods[culprit].append(frozenset(handed[culprit]))
         k = culprit
 
@@ -307,9 +312,8 @@ def _handed(run: _Run, outcome: SolveOutcome) -> tuple[GroundAction, ...]:
 
 
 def _widen_from(run: _Run, chain: list[ViewResult]) -> int | None:
-    """With pins "both", after the first complete plan: the first view of the
-    chain whose union of plans offered actions its plan lacks, from which the
-    chain is refined again with the unions pinned (None: nothing to widen)."""
+    """With pins "both", after the first complete plan: the first view whose union
+    of plans offered more than its plan, refined again with the unions pinned."""
     if run.wide or not run.unions:
         return None
     return next((i for i, record in enumerate(chain[:-1]) if record.outcome.alternatives),
@@ -337,10 +341,8 @@ def _culprit(run: _Run, view: View, offers: list[ActionOffer]) -> int:
 
 
 def _worth_refining(outcome: SolveOutcome, best: PlanResult, first: int) -> bool:
-    """Whether an alternative plan of view 1 is refined: it must tie with view 1's
-    plan of the first complete chain (a near-miss in view 1 is seldom made up by
-    later views, and each refinement costs a whole chain), and it must cost less
-    than the best complete plan (refinements only add to it)."""
+    """Whether an alternative plan of view 1 is refined: it ties with view 1's plan
+    of the first complete chain and costs less than the best complete plan."""
     assert outcome.cost is not None
     return outcome.cost <= first and (best.cost is None or outcome.cost < best.cost)
 
