@@ -240,3 +240,42 @@ def test_an_unsolvable_answer_of_the_views_is_a_proof(seed: int, backjumps: bool
         assert validate_plan(task, result.plan).valid
     else:
         assert result.status is Status.UNSOLVABLE
+
+
+#: visitall's trap: the robot must pass a cell that no goal names, so view 1
+#: (the goal cells only) finds its move there irrelevant.
+CORRIDOR = """
+(define (domain corridor)
+  (:requirements :strips :typing)
+  (:types cell)
+  (:predicates (at-robot ?c - cell) (visited ?c - cell) (connected ?a - cell ?b - cell))
+  (:action move :parameters (?from - cell ?to - cell)
+    :precondition (and (at-robot ?from) (connected ?from ?to))
+    :effect (and (at-robot ?to) (not (at-robot ?from)) (visited ?to))))
+"""
+CORRIDOR_PROBLEM = """
+(define (problem walk) (:domain corridor) (:objects c0 c1 c2 c3 - cell)
+  (:init (at-robot c0) (visited c0) (connected c0 c1) (connected c1 c0) (connected c1 c2)
+         (connected c2 c1) (connected c2 c3) (connected c3 c2))
+  (:goal (and (visited c0) (visited c3))))
+"""
+CORRIDOR_VIEWS = """
+groups:
+  coverage: [visited]
+  robot: [at-robot, connected]
+views:
+  - [coverage]
+  - [coverage, robot]
+"""
+
+
+@pytest.mark.parametrize("modes", ["S", "O"])
+def test_a_cell_no_goal_names_does_not_make_the_task_unsolvable(modes: str) -> None:
+    task = parse_task(CORRIDOR, CORRIDOR_PROBLEM)
+    views = parse_views(CORRIDOR_VIEWS, task)
+    result = plan_task(task, views, PlanOptions(modes=modes, timeout=60))
+    assert result.status.has_plan and validate_plan(task, result.plan).valid
+    assert result.cost == 3
+    if modes == "O":
+        assert result.status is Status.SOLVED_OPTIMALLY
+    assert prove(task, views, 4).cost == 3 and prove(task, views, 3).proven

@@ -83,12 +83,3 @@ def test_pinned_unions_reach_the_optimum_where_view_one_ties_two_devices(goal) -
     assert result.cost == GRILL_OPTIMA[goal]
     _, plan_only = run("grill_toasts", goal, pins="plan")
     assert plan_only.cost == GRILL_OPTIMA[goal] + 3  # open, close, open the grill's lid
-
-
-@pytest.mark.parametrize("variant, goal", entries("unsolvable"))
-def test_every_unsolvable_variant_goal_is_proven_unsolvable(variant, goal) -> None:
-    # no_door_skill's grilled_bread: every plan of view 1 leads to a view 2 or 3
-    # proven to have no plan; with each nogood a proof, view 1 running out of
-    # plans proves the task unsolvable (the full task alone times out).
-    _, result = run(variant, goal)
-    assert result.status is Status.UNSOLVABLE, result.reason

@@ -19,9 +19,11 @@ its other plans where MODIFY pins unions). Every plan of view k-1 must now use a
 extra goal fluent, :meth:`vbp_asp.search.problem.SearchProblem.with_nogoods`).
 A plan inside the set would give view k the same pins or fewer, and a view
 whose task only lost actions has no plan either; so where view k's failure was
-a proof (``unsolvable`` under the pins), the nogood loses no plan, and where
-every nogood is such a proof, view 1 without a plan left proves the task
-unsolvable. When view k-1 runs out of plans it gets a nogood in view k-2, and so on. After
+a proof (``unsolvable`` under the pins), the nogood loses no plan. (View 1
+without a plan left is no proof even then: its plans are searched among the
+relevant actions only, and a plan of the task may pass through actions view 1
+finds irrelevant, as visitall's moves to cells off the goal.) When view k-1
+runs out of plans it gets a nogood in view k-2, and so on. After
 ``backtracks`` backtracks (a count of work, not seconds), or when view 1 has
 no plan left, the full task is solved without MODIFY's restriction in the last
 view's mode; a run is ``failed`` only when that finds no plan either.
@@ -107,8 +109,6 @@ class _Run:
     backtracks: int = 0
     #: MODIFY pins the unions of the views' plans (pins "union", or "both" once widened).
     wide: bool = False
-    #: Every nogood so far came from a proof that a view has no plan (module docstring).
-    exact: bool = True
 
     @property
     def unions(self) -> bool:
@@ -265,10 +265,6 @@ def _chain(run: _Run) -> PlanResult:
         elif options.chain == "strict" or (k == 0 and not nogoods[0]) \
                 or outcome.status is Status.ERROR or _time_up(run, outcome):
             return _no_plan(run, views[k], outcome, chain)
-        elif k == 0 and outcome.status is Status.UNSOLVABLE and run.exact:
-            return run.result(Status.UNSOLVABLE, chain, reason=(
-                f"view 1 has no plan left, each nogood a proof that a later view has none "
-                f"({run.backtracks} backtracks); view 1: {outcome.reason}"))
         elif k == 0 or run.backtracks >= options.backtracks:
             return _unrestricted(run, views[k], outcome, chain)
         culprit = _culprit(run, views[k], offers[:k]) if outcome.status is Status.UNSOLVABLE \
@@ -280,7 +276,6 @@ def _chain(run: _Run) -> PlanResult:
                 f"view {k + 1} without MODIFY's restriction (a relaxation of the task): "
                 f"{outcome.reason}"))
         run.backtracks += 1
-        run.exact = run.exact and outcome.status is Status.UNSOLVABLE
         nogoods[culprit].append(frozenset(handed[culprit]))
         k = culprit
 
