@@ -15,7 +15,8 @@ relevant actions (a plan cheaper than U keeps its relevant part) and goes
 view by view:
 
 1. view n is solved in mode O under the pins so far: if its optimum exceeds
-   b_n (or it has no plan), no plan of the task is cheaper than U;
+   b_n (or it has no plan), no plan of the task is cheaper than U; if that
+   optimum is not proven in time, step 2 is skipped (its union is harder);
 2. otherwise the union of *every* plan of view n within b_n, with the
    reachable actions relevance dropped, is pinned
    (:func:`vbp_asp.solver.union.union_within`): no plan cheaper than U is lost,
@@ -43,7 +44,7 @@ from dataclasses import dataclass, replace
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status
 from vbp_asp.solver.solve import solve
-from vbp_asp.solver.union import cost_outside, relevant_ground, union_within
+from vbp_asp.solver.union import Union, cost_outside, relevant_ground, union_within
 from vbp_asp.task.model import GroundAction, Task
 from vbp_asp.vbp.filter import FilterResult
 from vbp_asp.vbp.modify import ActionOffer, count_pinned, initial_offer, modify
@@ -57,6 +58,10 @@ from vbp_asp.vbp.views import View, ViewSpec
 UNION_CONFLICTS = 5_000
 #: Share of the time left for one view's optimum (step 1), and for its union (step 2).
 CHECK_SHARE = 0.5
+#: The last view is solved only with this share of the proof's time left: mode O's
+#: preparation (grounding, LM-cut) does not stop on time, and ran 10 s over a 1 s
+#: limit on a pantry goal.
+LAST_VIEW_SHARE = 0.2
 
 
 @dataclass(frozen=True)
@@ -79,6 +84,9 @@ class _Prover:
     solver: SolverOptions
     deadline: float | None
     on_view: Callable[[ViewResult], None]
+
+    def __post_init__(self) -> None:
+        self.budget = 0.0 if self.deadline is None else max(0.0, self.deadline - time.monotonic())
 
     def left(self, share: float = 1.0) -> float | None:
         return None if self.deadline is None else \
@@ -144,10 +152,13 @@ def prove_optimum(task: Task, spec: ViewSpec, incumbent: int, solver: SolverOpti
             return prover.proven(view.index, f"its optimum {least.cost} exceeds {why}")
         if prover.out_of_time():
             return prover.unfinished(f"out of time in view {view.index}")
-        share = prover.left(CHECK_SHARE)
-        union = union_within(program.filtered.task, program.pins, bound, solver,
-                             None if share is None else time.monotonic() + share,
-                             UNION_CONFLICTS)
+        if least.optimal:
+            share = prover.left(CHECK_SHARE)
+            union = union_within(program.filtered.task, program.pins, bound, solver,
+                                 None if share is None else time.monotonic() + share,
+                                 UNION_CONFLICTS)
+        else:  # a view whose optimum is out of reach has a union out of reach too
+            union = Union(frozenset(), exists=True, complete=False, why="not tried")
         pinned = (f"{len(union.actions)} actions in its plans of cost <= {bound} pinned"
                   if union.complete else f"the union of its plans of cost <= {bound}: "
                                          f"{union.why}, nothing pinned")
@@ -157,8 +168,9 @@ def prove_optimum(task: Task, spec: ViewSpec, incumbent: int, solver: SolverOpti
             return prover.proven(view.index, f"no plan of cost <= {why}")
         if union.complete:
             offer = modify(task, offer, program.filtered, sorted(union.actions, key=str))
-    if prover.out_of_time():
-        return prover.unfinished("out of time before the last view")
+    if prover.out_of_time() or prover.left() is not None and \
+            prover.left() < LAST_VIEW_SHARE * prover.budget:
+        return prover.unfinished("too little time left for the last view")
     return _last_view(prover, offer)
 
 
