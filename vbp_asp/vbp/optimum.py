@@ -39,7 +39,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status
@@ -84,6 +84,8 @@ class _Prover:
     solver: SolverOptions
     deadline: float | None
     on_view: Callable[[ViewResult], None]
+    #: Seconds the proof had when it began (0: no deadline).
+    budget: float = field(init=False, default=0.0)
 
     def __post_init__(self) -> None:
         self.budget = 0.0 if self.deadline is None else max(0.0, self.deadline - time.monotonic())
