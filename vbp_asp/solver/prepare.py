@@ -21,6 +21,7 @@ of them makes the outcome ``unsolvable``.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from vbp_asp.asp.compiler import CompiledTask, compile_task
@@ -149,13 +150,21 @@ def refuted_quickly(task: Task, pins: Pins | None) -> bool:
     compiled = compile_task(task, pins)
     if compiled.false_static_goals:
         return True
-    session = HorizonSession(compiled, encoding_files("S"), [], SolveStats(), size_stats=False)
-    ground = session.ground_base()
+    session, ground = base_session(compiled)
     if session.unreachable_goals(task.goal):
         return True
     problem = SearchProblem.of(ground)
     return problem.searchable and \
         astar(problem, small_task_budget(problem)).status is SearchStatus.UNSOLVABLE
+
+
+def base_session(compiled: CompiledTask,
+                 args: Sequence[str] = ()) -> tuple[HorizonSession, GroundTask]:
+    """A mode-S session on ``compiled`` with ``base`` grounded, and its ground task:
+    for questions about a task that are not a solver call (its own statistics)."""
+    session = HorizonSession(compiled, encoding_files("S"), list(args), SolveStats(),
+                             size_stats=False)
+    return session, session.ground_base()
 
 
 def arguments(options: SolverOptions) -> list[str]:

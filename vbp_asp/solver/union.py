@@ -27,10 +27,8 @@ from collections.abc import Collection
 from dataclasses import dataclass
 
 from vbp_asp.asp.compiler import compile_task
-from vbp_asp.asp.encodings import encoding_files
-from vbp_asp.asp.session import HorizonSession, SolveStats
 from vbp_asp.search.lmcut import lmcut_of
-from vbp_asp.solver.prepare import arguments
+from vbp_asp.solver.prepare import arguments, base_session
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import GroundAction, Pins, Task
@@ -58,9 +56,7 @@ def union_within(task: Task, pins: Pins | None, bound: int, options: SolverOptio
     compiled = compile_task(task, pins)
     if compiled.false_static_goals:
         return Union(frozenset(), exists=False, complete=True)
-    session = HorizonSession(compiled, encoding_files("S"), arguments(options), SolveStats(),
-                             size_stats=False)
-    ground = session.ground_base()
+    session, ground = base_session(compiled, arguments(options))
     if session.unreachable_goals(task.goal):
         return Union(frozenset(), exists=False, complete=True)
     if any(cost <= 0 for cost in ground.cost):
@@ -68,11 +64,9 @@ def union_within(task: Task, pins: Pins | None, bound: int, options: SolverOptio
                      why="an action costs nothing, so no number of steps holds every plan")
     steps = bound // min(ground.cost, default=1)
     found = session.plan_union(bound, max(steps, 1), conflicts, deadline, extra_steps=steps)
-    if not found.exists:
-        return Union(frozenset(), exists=False, complete=found.complete,
-                     why="" if found.complete else "out of budget")
-    return Union(found.actions | session.irrelevant_actions(), exists=True,
-                 complete=found.complete, why="" if found.complete else "out of budget")
+    actions = found.actions | session.irrelevant_actions() if found.exists else frozenset()
+    return Union(actions, exists=found.exists, complete=found.complete,
+                 why="" if found.complete else "out of budget")
 
 
 def cost_outside(ground: GroundTask, allowed: Collection[int],
@@ -92,6 +86,4 @@ def cost_outside(ground: GroundTask, allowed: Collection[int],
 def relevant_ground(task: Task, pins: Pins | None) -> GroundTask:
     """The ground task of ``task`` (under ``pins``): its reachable actions that
     backward relevance keeps."""
-    session = HorizonSession(compile_task(task, pins), encoding_files("S"), [], SolveStats(),
-                             size_stats=False)
-    return session.ground_base()
+    return base_session(compile_task(task, pins))[1]

@@ -66,8 +66,14 @@ class FilterResult:
             if obj not in self.task.objects or not self.task.has_type(obj, parameter.types):
                 raise ValueError(f"step {step}: '{obj}' is not an object of type "
                                  f"{' or '.join(parameter.types)} for {parameter.name}")
-        bound = set(self.bound_parameters[step.name])
-        return frozenset((p, o) for p, o in zip(names, step.args) if p in bound)
+        return self.bind(step)
+
+    def bind(self, step: GroundAction) -> frozenset[tuple[str, str]]:
+        """:meth:`binding` of a step known to fit the filtered task, unchecked (the
+        checks cost ~1 ms a step: too much for every ground action of a task)."""
+        bound = self.bound_parameters[step.name]
+        return frozenset((p, o) for p, o in zip(self.kept_parameters[step.name], step.args)
+                         if p in bound)
 
 
 def filter_task(task: Task, predicates: frozenset[str]) -> FilterResult:

@@ -35,7 +35,7 @@ that view (the weaker restriction is the one that can still be met).
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from vbp_asp.task.model import GroundAction, Pins, Task
@@ -123,12 +123,19 @@ def modify(task: Task, offer: ActionOffer, filtered: FilterResult,
         binding = filtered.binding(step)
         _check_pins(step, filtered, view_pins)
         used.setdefault(step.name, set()).add(binding)
-    pins = {name: frozenset(groundings) for name, groundings in used.items()
-            if frozenset() not in groundings}
+    pins = pins_of(used)
     never_given = offer.offered - considered
     pins.update((name, offer.pins[name]) for name in never_given if name in offer.pins)
     return ActionOffer(offered=frozenset(used) | never_given, pins=pins,
                        considered=considered)
+
+
+def pins_of(groundings: Mapping[str, Iterable[PartialGrounding]]
+            ) -> dict[str, frozenset[PartialGrounding]]:
+    """The pins of schemas used with these partial groundings: a schema with an
+    empty grounding among them is unrestricted, so it has no entry."""
+    pins = {name: frozenset(used) for name, used in groundings.items()}
+    return {name: used for name, used in pins.items() if frozenset() not in used}
 
 
 def _check_pins(step: GroundAction, filtered: FilterResult, pins: Pins) -> None:

@@ -46,8 +46,7 @@ from vbp_asp.solver.outcome import SolveOutcome, Status
 from vbp_asp.solver.solve import solve
 from vbp_asp.solver.union import Union, cost_outside, relevant_ground, union_within
 from vbp_asp.task.model import GroundAction, Task
-from vbp_asp.vbp.filter import FilterResult
-from vbp_asp.vbp.modify import ActionOffer, count_pinned, initial_offer, modify
+from vbp_asp.vbp.modify import ActionOffer, count_pinned, initial_offer, modify, pins_of
 from vbp_asp.vbp.program import ViewProgram, view_program
 from vbp_asp.vbp.result import ViewResult
 from vbp_asp.vbp.views import View, ViewSpec
@@ -129,7 +128,7 @@ def prove_optimum(task: Task, spec: ViewSpec, incumbent: int, solver: SolverOpti
     prover = _Prover(task, spec, incumbent, solver, deadline, on_view)
     full = view_program(task, spec.views[-1], initial_offer(task), "O")
     ground = relevant_ground(full.filtered.task, full.pins)
-    bindings = [_binding(full.filtered, action) for action in ground.actions]
+    bindings = [full.filtered.bind(action) for action in ground.actions]
     offer = _offer_of(ground.actions, bindings)
     for view in spec.views[:-1]:
         if prover.out_of_time():
@@ -190,7 +189,6 @@ def _last_view(prover: _Prover, offer: ActionOffer) -> Proof:
         return prover.proven(view.index, f"no plan is cheaper: {how}")
     if cheaper and outcome.optimal:
         return prover.proven(view.index, how, outcome.cost, outcome.plan)
-    assert outcome.cost is not None or not cheaper
     return Proof(False, outcome.cost if cheaper and outcome.cost is not None
                  else prover.incumbent, outcome.plan if cheaper else (),
                  f"optimum not proven: the last view under the pins of every cheaper "
@@ -202,20 +200,10 @@ def _offer_of(actions: Sequence[GroundAction],
     """The task's relevant actions (``relevance.lp`` on the full task), pinned, no
     schema considered yet: a plan cheaper than the incumbent keeps its relevant
     part, cheaper still."""
-    pins: dict[str, set[frozenset[tuple[str, str]]]] = {}
+    used: dict[str, set[frozenset[tuple[str, str]]]] = {}
     for action, binding in zip(actions, bindings):
-        pins.setdefault(action.name, set()).add(binding)
-    return ActionOffer(offered=frozenset(pins), pins={
-        name: frozenset(groundings) for name, groundings in pins.items()
-        if frozenset() not in groundings})
-
-
-def _binding(filtered: FilterResult, action: GroundAction) -> frozenset[tuple[str, str]]:
-    """``filtered.binding(action)`` without its checks (a ground action of the task
-    fits it): ~1 ms a call there, too much for every action of a task."""
-    bound = filtered.bound_parameters[action.name]
-    return frozenset((p, o) for p, o in zip(filtered.kept_parameters[action.name], action.args)
-                     if p in bound)
+        used.setdefault(action.name, set()).add(binding)
+    return ActionOffer(offered=frozenset(used), pins=pins_of(used))
 
 
 class _Allows:
