@@ -13,6 +13,10 @@
 %                 inactive(t) is true)
 % Minimizes the summed cost of all occurring actions (zero-cost actions add nothing).
 
+% derived(F) (adl.lp): a derived atom is not inertial; the literal vanishes in grounding
+% for a STRIPS task.
+#defined derived/1.
+
 #program step(t).
 
 :- occurs(A,t), pre(A,F),  not holds(F,t-1).
@@ -22,7 +26,7 @@ added(F,t)   :- occurs(A,t), add(A,F).
 deleted(F,t) :- occurs(A,t), del(A,F).
 
 holds(F,t) :- added(F,t).
-holds(F,t) :- holds(F,t-1), not deleted(F,t).
+holds(F,t) :- holds(F,t-1), not deleted(F,t), not derived(F).
 
 used(t) :- occurs(_,t).
 

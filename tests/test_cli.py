@@ -157,10 +157,11 @@ def test_bad_modes(lamp, capsys) -> None:
 
 def test_unsupported_feature_exit_31(tmp_path, capsys) -> None:
     domain, problem = _write_task(tmp_path, DOMAIN.replace("(and (hot ?l) (not (cold ?l)))",
-                                                           "(and (when (on ?l) (hot ?l)))"))
+                                                           "(and (when (on ?l) (decrease "
+                                                           "(total-cost) 1)))"))
     assert main(["plan", str(domain), str(problem)]) == exitcodes.UNSUPPORTED
     err = capsys.readouterr().err
-    assert "error: unsupported PDDL feature 'when'" in err and f"{domain}:" in err
+    assert "error: unsupported PDDL feature 'decrease'" in err and f"{domain}:" in err
 
 
 def test_compile_runs_with_plain_clingo(lamp, tmp_path, capsys) -> None:

@@ -303,20 +303,25 @@ def test_compile_error_writes_no_program(run) -> None:
 EFFECT = "(and (on ?l) (not (off ?l)) (increase (total-cost) 1))"
 PRECONDITION = "(and (off ?l) (in ?l ?r))"
 UNSUPPORTED = [
-    ("when", "domain.pddl", EFFECT, "(and (when (in ?l ?r) (on ?l)))", "9:19", "when"),
-    ("forall", "domain.pddl", EFFECT, "(and (forall (?x - lamp) (on ?x)))", "9:19", "forall"),
-    ("exists", "domain.pddl", PRECONDITION, "(exists (?x - room) (in ?l ?x))", "8:20", "exists"),
-    ("or", "domain.pddl", PRECONDITION, "(or (off ?l) (in ?l ?r))", "8:20", "or"),
-    ("imply", "domain.pddl", PRECONDITION, "(and (imply (off ?l) (in ?l ?r)))", "8:25", "imply"),
-    ("derived", "domain.pddl", "  (:action", "  (:derived (on ?l - lamp) (off ?l))\n  (:action",
-     "6:4", ":derived"),
+    # (or, imply, forall, exists, when and :derived are parsed: tests/test_parse_adl.py)
+    ("cost in a when", "domain.pddl", EFFECT,
+     "(and (on ?l) (when (in ?l ?r) (increase (total-cost) 1)))", "9:44",
+     "conditional action costs"),
+    ("decrease", "domain.pddl", "(increase (total-cost) 1)", "(decrease (total-cost) 1)", "9:42",
+     "decrease"),
+    ("when in a precondition", "domain.pddl", PRECONDITION, "(and (off ?l) (when (on ?l) (on ?l)))",
+     "8:34", "when"),
+    ("preference", "domain.pddl", PRECONDITION, "(and (off ?l) (preference p (on ?l)))", "8:34",
+     "preference"),
+    ("axiom", "domain.pddl", "  (:action", "  (:axiom (on ?l - lamp) (off ?l))\n  (:action",
+     "6:4", ":axiom"),
     ("durative action", "domain.pddl", "(:action", "(:durative-action", "6:4", ":durative-action"),
     ("numeric precondition", "domain.pddl", PRECONDITION, "(and (off ?l) (> (watts ?l) 2))",
      "8:34", "numeric comparison"),
     ("assign", "domain.pddl", "(increase (total-cost) 1)", "(assign (total-cost) 1)", "9:42",
      "assign"),
-    ("exists in the goal", "problem.pddl", "(and (on a))", "(exists (?x - lamp) (on ?x))",
-     "4:11", "exists"),
+    ("equality in the goal", "problem.pddl", "(and (on a))", "(and (on a) (= a b))", "4:23",
+     "equality in goal"),
 ]
 
 

@@ -245,6 +245,50 @@ def test_other_metrics_and_real_costs(metric, cost: str | None) -> None:
         assert_valid(problem, result)
 
 
+def briefcase_problem() -> ups.Problem:
+    """A briefcase whose contents move with it (a forall/when effect); the goal is a
+    universal condition."""
+    obj, loc = ups.UserType("Obj"), ups.UserType("Loc")
+    at = ups.Fluent("at", ups.BoolType(), o=obj, l=loc)
+    inside = ups.Fluent("inside", ups.BoolType(), o=obj)
+    case = ups.Fluent("case", ups.BoolType(), l=loc)
+    move = ups.InstantaneousAction("move", src=loc, dst=loc)
+    src, dst = move.parameters
+    move.add_precondition(case(src))
+    move.add_effect(case(src), False)
+    move.add_effect(case(dst), True)
+    o = ups.Variable("o", obj)
+    move.add_effect(at(o, dst), True, inside(o), forall=[o])
+    move.add_effect(at(o, src), False, inside(o), forall=[o])
+    put_in = ups.InstantaneousAction("put_in", o=obj, l=loc)
+    item, place = put_in.parameters
+    put_in.add_precondition(ups.Or(at(item, place), inside(item)))
+    put_in.add_precondition(case(place))
+    put_in.add_effect(inside(item), True)
+    problem = ups.Problem("briefcase")
+    for fluent in (at, inside, case):
+        problem.add_fluent(fluent, default_initial_value=False)
+    problem.add_actions([move, put_in])
+    home, office = ups.Object("home", loc), ups.Object("office", loc)
+    problem.add_objects([home, office, *(ups.Object(n, obj) for n in ("pen", "book"))])
+    for name in ("pen", "book"):
+        problem.set_initial_value(at(problem.object(name), home), True)
+    problem.set_initial_value(case(home), True)
+    x = ups.Variable("x", obj)
+    problem.add_goal(ups.Forall(at(x, office), x))
+    return problem
+
+
+def test_conditional_effects_and_quantified_conditions() -> None:
+    problem = briefcase_problem()
+    assert vbp_asp.up.VbpAspEngine.supports(problem.kind)
+    result = solve(problem, {"modes": "O"})
+    assert result.status is UpStatus.SOLVED_OPTIMALLY
+    assert len(result.plan.actions) == 3  # two put_in, one move
+    with ups.PlanValidator(problem_kind=problem.kind) as validator:
+        assert validator.validate(problem, result.plan).status is ValidationResultStatus.VALID
+
+
 # -- what it refuses ------------------------------------------------------------------
 
 

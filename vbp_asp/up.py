@@ -26,7 +26,8 @@ PDDL does not allow (``Move To`` -> ``move_to``, clashes get ``_0``): a views
 file names predicates as the writer writes them (hyphens are kept).
 
 What it supports (:meth:`VbpAspEngine.supported_kind`): classical action-based
-problems with flat or hierarchical typing, negative conditions, equality, and
+problems with flat or hierarchical typing, negative, disjunctive, existential
+and universal conditions, equality, conditional and forall effects, and
 ``MinimizeActionCosts`` (a constant or one static fluent per action, integral
 and non-negative) or ``MinimizeSequentialPlanLength``. Real cost kinds are
 declared because UP's PDDL reader types every PDDL function as real: whole
@@ -121,6 +122,11 @@ def _kind() -> ProblemKind:
     kind.set_typing("HIERARCHICAL_TYPING")
     kind.set_conditions_kind("NEGATIVE_CONDITIONS")
     kind.set_conditions_kind("EQUALITIES")
+    kind.set_conditions_kind("DISJUNCTIVE_CONDITIONS")
+    kind.set_conditions_kind("EXISTENTIAL_CONDITIONS")
+    kind.set_conditions_kind("UNIVERSAL_CONDITIONS")
+    kind.set_effects_kind("CONDITIONAL_EFFECTS")
+    kind.set_effects_kind("FORALL_EFFECTS")
     kind.set_quality_metrics("ACTIONS_COST")
     kind.set_quality_metrics("PLAN_LENGTH")
     kind.set_actions_cost_kind("INT_NUMBERS_IN_ACTIONS_COST")

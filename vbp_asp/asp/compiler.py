@@ -45,14 +45,18 @@ plain clingo.
 
 from __future__ import annotations
 
-import re
+import dataclasses
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 from clingo import Function, Number, String, Symbol
 
+from vbp_asp.asp.adl_rules import axiom_rules, effect_rules, referenced_types
 from vbp_asp.asp.symbols import action_symbol, fluent_symbol
+from vbp_asp.asp.terms import (
+    arg, condition_body, either_type_name, fluent, may_unify, quote, term, type_atom, variable_names)
 from vbp_asp.task.model import Action, Atom, Literal, Nogoods, Pins, Task, is_variable
+from vbp_asp.task.normal_form import normal_form
 
 
 @dataclass(frozen=True)
@@ -67,15 +71,9 @@ class CompiledTask:
     rules: str
     false_static_goals: tuple[Literal, ...] = ()
     nogoods: Nogoods = ()
-
-
-
-
-
-
-def either_type_name(types: Sequence[str]) -> str:
-    """The auxiliary type of an ``either`` list (a name no PDDL type can have)."""
-    return "(either " + " ".join(sorted(types)) + ")"
+    #: False when the task has conditional effects or derived predicates (the
+    #: rules of :mod:`vbp_asp.asp.adl_rules`; the ADL encodings are loaded).
+    strips: bool = True
 
 
 def compile_task(task: Task, pins: Pins | None = None, nogoods: Nogoods = ()) -> CompiledTask:
@@ -84,20 +82,36 @@ def compile_task(task: Task, pins: Pins | None = None, nogoods: Nogoods = ()) ->
     pins = {} if pins is None else pins
     for name in pins:
         task.action(name)  # KeyError for a pin on an unknown schema: a caller bug
+    normal = None if task.is_strips else normal_form(task)
     fluents = task.fluent_predicates
+    if normal is not None:
+        fluents |= normal.derived_predicates
     rules: list[str] = []
     either_lists: set[tuple[str, ...]] = set()
     for action in task.actions:
         groundings = pins.get(action.name)
-        rules.extend(_schema_rules(task, action, fluents, groundings))
+        if normal is None or action.is_strips:
+            rules.extend(_schema_rules(task, action, fluents, groundings))
+        else:
+            extended = dataclasses.replace(
+                action, conditions=(),
+                preconditions=(*action.preconditions, *normal.preconditions.get(action.name, ())))
+            rules.extend(_schema_rules(task, extended, fluents, groundings))
+            if groundings is None or groundings:
+                rules.extend(effect_rules(extended, normal.effects.get(action.name, ()),
+                                          fluents))
         either_lists.update(p.types for p in action.parameters if len(p.types) > 1)
+    if normal is not None:
+        rules.extend(axiom_rules(normal.axioms, fluents))
+        either_lists.update(types for types in referenced_types(normal) if len(types) > 1)
+        task = dataclasses.replace(task, goal=(*task.goal, *normal.goal))
     facts, false_goals = _facts(task, fluents, either_lists)
     for number, nogood in enumerate(nogoods, start=1):
         facts.append(Function("nogood_id", [Number(number)]))
         facts.extend(Function("nogood", [Number(number), action_symbol(step)])
                      for step in sorted(nogood))
     return CompiledTask(tuple(facts), "\n".join(rules) + "\n", tuple(false_goals),
-                        tuple(nogoods))
+                        tuple(nogoods), strips=normal is None)
 
 
 # -- facts ----------------------------------------------------------------------
@@ -136,7 +150,7 @@ def _schema_rules(task: Task, action: Action, fluents: frozenset[str],
                   groundings: frozenset[frozenset[tuple[str, str]]] | None) -> list[str]:
     """All rules of one schema; ``groundings`` is its pin set (None: unrestricted)."""
     names = action.parameter_names
-    variables = _variable_names(names)
+    variables = variable_names(names)
     if groundings is not None:
         for grounding in groundings:
             for parameter, _ in grounding:
@@ -151,9 +165,9 @@ def _schema_rules(task: Task, action: Action, fluents: frozenset[str],
         rules.append(_poss_rule(action, fluents, variables))
     else:
         for grounding in sorted(groundings, key=sorted):
-            bound = {**variables, **{p: _quote(o) for p, o in grounding}}
+            bound = {**variables, **{p: quote(o) for p, o in grounding}}
             rules.append(_poss_rule(action, fluents, bound))
-    act = _term("act", action.name, names, variables)
+    act = term("act", action.name, names, variables)
     head_body = f":- poss({act})."
     # Preconditions and costs matter for candidates only (relevance reads the
     # preconditions of candidates, the step programs choose among candidates):
@@ -161,15 +175,15 @@ def _schema_rules(task: Task, action: Action, fluents: frozenset[str],
     for lit in action.preconditions:
         if lit.atom.predicate in fluents:
             kind = "pre" if lit.positive else "npre"
-            rules.append(f"{kind}({act},{_fluent(lit.atom, variables)}) :- candidate({act}).")
+            rules.append(f"{kind}({act},{fluent(lit.atom, variables)}) :- candidate({act}).")
     for atom in action.add_effects:
-        rules.append(f"add({act},{_fluent(atom, variables)}) {head_body}")
+        rules.append(f"add({act},{fluent(atom, variables)}) {head_body}")
     for atom in action.del_effects:
-        fluent = _fluent(atom, variables)
-        if any(_may_unify(atom, added) for added in action.add_effects):
-            rules.append(f"del({act},{fluent}) :- poss({act}), not add({act},{fluent}).")
+        deleted = fluent(atom, variables)
+        if any(may_unify(atom, added) for added in action.add_effects):
+            rules.append(f"del({act},{deleted}) :- poss({act}), not add({act},{deleted}).")
         else:
-            rules.append(f"del({act},{fluent}) {head_body}")
+            rules.append(f"del({act},{deleted}) {head_body}")
     rules.append(_cost_rule(task, action, act, variables))
     return rules
 
@@ -177,21 +191,13 @@ def _schema_rules(task: Task, action: Action, fluents: frozenset[str],
 def _poss_rule(action: Action, fluents: frozenset[str], variables: Mapping[str, str]) -> str:
     """The relaxed-reachability rule (a pinned parameter maps to its quoted object)."""
     body: list[str] = []
-    for lit in action.preconditions:
-        fluent = _fluent(lit.atom, variables)
-        if lit.atom.predicate in fluents:
-            if lit.positive:
-                body.append(f"reach({fluent})")
-        else:
-            body.append(f"static({fluent})" if lit.positive else f"not static({fluent})")
+    body.extend(condition_body(action.preconditions, fluents, variables))
     for parameter in action.parameters:
-        types = parameter.types
-        name = types[0] if len(types) == 1 else either_type_name(types)
-        body.append(f"type({_quote(name)},{variables[parameter.name]})")
+        body.append(type_atom(parameter.types, variables[parameter.name]))
     for eq in action.equalities:
         op = "=" if eq.positive else "!="
-        body.append(f"{_arg(eq.left, variables)} {op} {_arg(eq.right, variables)}")
-    act = _term("act", action.name, action.parameter_names, variables)
+        body.append(f"{arg(eq.left, variables)} {op} {arg(eq.right, variables)}")
+    act = term("act", action.name, action.parameter_names, variables)
     return f"poss({act}) :- {', '.join(body)}." if body else f"poss({act})."
 
 
@@ -203,47 +209,7 @@ def _cost_rule(task: Task, action: Action, act: str, variables: Mapping[str, str
     if not functions:
         return f"cost({act},{constant}) :- candidate({act})."
     # A missing function value counts 0 (as Task.ground_cost): a #sum does exactly that.
-    elements = " ; ".join(f"V{i},{i} : fvalue({_fluent(f, variables)},V{i})"
+    elements = " ; ".join(f"V{i},{i} : fvalue({fluent(f, variables)},V{i})"
                           for i, f in enumerate(functions))
     total = "S" if constant == 0 else f"S+{constant}"
     return f"cost({act},{total}) :- candidate({act}), S = #sum {{ {elements} }}."
-
-
-# -- terms -----------------------------------------------------------------------
-
-
-def _variable_names(parameters: Sequence[str]) -> dict[str, str]:
-    """PDDL variables -> distinct ASP variables (``?from-floor`` -> ``From_floor``)."""
-    result: dict[str, str] = {}
-    used: set[str] = {"S"} | {f"V{i}" for i in range(64)}
-    for index, parameter in enumerate(parameters):
-        stem = re.sub(r"\W", "_", parameter.lstrip("?"))
-        name = stem[:1].upper() + stem[1:] if stem[:1].isalpha() else f"P_{stem}"
-        if name in used:
-            name = f"P{index}_{stem}"
-        used.add(name)
-        result[parameter] = name
-    return result
-
-
-def _quote(name: str) -> str:
-    return str(String(name))
-
-
-def _arg(term: str, variables: Mapping[str, str]) -> str:
-    return variables[term] if is_variable(term) else _quote(term)
-
-
-def _term(functor: str, name: str, args: Sequence[str], variables: Mapping[str, str]) -> str:
-    return f"{functor}({','.join([_quote(name), *(_arg(a, variables) for a in args)])})"
-
-
-def _fluent(atom: Atom, variables: Mapping[str, str]) -> str:
-    return _term("f", atom.predicate, atom.args, variables)
-
-
-def _may_unify(left: Atom, right: Atom) -> bool:
-    """False only when the two atoms can never denote the same ground atom."""
-    if left.predicate != right.predicate or len(left.args) != len(right.args):
-        return False
-    return all(is_variable(a) or is_variable(b) or a == b for a, b in zip(left.args, right.args))

@@ -40,11 +40,27 @@ _ENCODINGS: Mapping[str, tuple[str, ...]] = {
     "Z": ("reachability.lp", "relevance.lp", "zero_relaxed.lp", "mutex.lp"),
 }
 
+#: The same for a task with conditional effects or derived predicates. Left out, as
+#: they read the unconditional effects only: goal counting, landmarks, the ordering
+#: of independent actions, the mutexes (there are no verified invariants) and the
+#: zero-cost relaxation (mode O proves with horizons alone there).
+_ADL_ENCODINGS: Mapping[str, tuple[str, ...]] = {
+    "O": ("reachability.lp", "relevance.lp", "adl.lp", "transition.lp", "conditional.lp",
+          "sequential.lp", "nogoods.lp", "goal.lp"),
+    "S": ("reachability.lp", "relevance.lp", "adl.lp", "exists_step_adl.lp", "nogoods.lp",
+          "goal.lp"),
+}
 
-def encoding_files(mode: str) -> list[Path]:
+
+def encoding_files(mode: str, strips: bool = True) -> list[Path]:
     """The encoding files mode ``"O"`` (sequential) or ``"S"`` (exists-step) loads
-    (``"Z"``: mode O's zero-cost relaxation, used for proofs only)."""
+    (``"Z"``: mode O's zero-cost relaxation, used for proofs only); ``strips``
+    False: those of a task with conditional effects or derived predicates."""
     letter = mode.strip().upper()
-    if letter not in _ENCODINGS:
+    table = _ENCODINGS if strips else _ADL_ENCODINGS
+    if letter not in table:
+        if letter in _ENCODINGS:
+            raise ValueError(f"mode '{letter}' has no encoding for conditional effects "
+                             f"and derived predicates")
         raise ValueError(f"mode must be 'S' or 'O' (got '{mode}')")
-    return [encoding_path(name) for name in _ENCODINGS[letter]]
+    return [encoding_path(name) for name in table[letter]]

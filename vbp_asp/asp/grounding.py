@@ -18,7 +18,7 @@ Both are added as facts through the backend before the first step is grounded.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
 import clingo
@@ -40,6 +40,20 @@ class Grounded:
     task: GroundTask
     fluents: tuple[Symbol, ...]
     actions: tuple[Symbol, ...]
+    adl: AdlGround | None = None
+
+
+@dataclass(frozen=True)
+class AdlGround:
+    """What exists_step_adl.lp's order needs beyond the STRIPS tables (indices of
+    ``Grounded.actions`` and ``.fluents``): ``touched[i]``, the fluents action i's
+    conditional effects mention; ``support[i]``, the changeable basic fluents the
+    derived atoms action i reads depend on (through the rules, transitively);
+    ``derived``, the derived atoms (never chained)."""
+
+    touched: tuple[frozenset[int], ...]
+    support: tuple[frozenset[int], ...]
+    derived: frozenset[int]
 
 
 def read_ground_task(atoms: clingo.SymbolicAtoms) -> Grounded:
@@ -67,8 +81,11 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> Grounded:
         act, value = sa.symbol.arguments
         if act in index:
             cost[index[act]] += value.number
+    adl = _read_adl(atoms, index, fid, tables) if _has_adl(atoms) else None
     # Order the candidates by relaxed layer: causal chains then mostly run forward.
-    relaxed = [RelaxedAction(tuple(p), tuple(a), 1) for p, a in zip(tables["pre"], tables["add"])]
+    adds = tables["add"] if adl is None else [
+        [*add, *adl.touched[i]] for i, add in enumerate(tables["add"])]
+    relaxed = [RelaxedAction(tuple(p), tuple(a), 1) for p, a in zip(tables["pre"], adds)]
     levels = relaxed_levels(len(fluent_ids), init, relaxed)
     order = sorted(range(len(candidates)), key=lambda i: (levels[i], candidates[i]))
 
@@ -82,18 +99,74 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> Grounded:
         actions=tuple(ground_action(act) for act in actions), pre=pick(tables["pre"]),
         npre=pick(tables["npre"]), add=pick(tables["add"]), delete=pick(tables["del"]),
         cost=tuple(cost[i] for i in order), init=tuple(init), goal=tuple(goal),
-        ngoal=tuple(ngoal))
-    return Grounded(task, fluents, actions)
+        ngoal=tuple(ngoal), exact=adl is None)
+    if adl is not None:
+        adl = AdlGround(tuple(adl.touched[i] for i in order),
+                        tuple(adl.support[i] for i in order), adl.derived)
+    return Grounded(task, fluents, actions, adl)
+
+
+def _has_adl(atoms: clingo.SymbolicAtoms) -> bool:
+    return any(True for _ in atoms.by_signature("ceff", 2)) or \
+        any(True for _ in atoms.by_signature("dhead", 2))
+
+
+def _read_adl(atoms: clingo.SymbolicAtoms, index: dict[Symbol, int],
+              fid: Callable[[Symbol], int], tables: dict[str, list[list[int]]]) -> AdlGround:
+    """The conditional effects and derived atoms of the grounded ``base``."""
+    def pairs(name: str) -> Iterator[tuple[Symbol, Symbol]]:
+        for sa in atoms.by_signature(name, 2):
+            yield sa.symbol.arguments[0], sa.symbol.arguments[1]
+
+    dead = {sa.symbol.arguments[0] for sa in atoms.by_signature("ddead", 1)}
+    head = {x: fid(d) for x, d in pairs("dhead") if x not in dead}
+    body: dict[int, set[int]] = {d: set() for d in head.values()}
+    for name in ("dbody", "dnbody"):
+        for x, f in pairs(name):
+            if x in head:
+                body[head[x]].add(fid(f))
+    derived = frozenset(body)
+    effect_of = {e: a for a, e in pairs("ceff") if a in index}
+    touched: list[set[int]] = [set() for _ in index]
+    reads: list[set[int]] = [set() for _ in index]
+    for name in ("ccond", "cncond", "cadd", "cdel"):
+        for e, f in pairs(name):
+            if e in effect_of:
+                action = index[effect_of[e]]
+                touched[action].add(fid(f))
+                if name.endswith("cond"):
+                    reads[action].add(fid(f))
+    changed = {f for i, t in enumerate(touched) for f in
+               (*t, *tables["add"][i], *tables["del"][i])} - derived
+    closure: dict[int, frozenset[int]] = {}
+
+    def support(atom: int) -> frozenset[int]:
+        if atom not in closure:
+            seen, todo = {atom}, [atom]
+            while todo:
+                for f in body.get(todo.pop(), ()):
+                    if f not in seen:
+                        seen.add(f)
+                        todo.append(f)
+            closure[atom] = frozenset(seen & changed)
+        return closure[atom]
+
+    supports = tuple(frozenset().union(*(support(d) for d in derived.intersection(
+        {*reads[i], *tables["pre"][i], *tables["npre"][i]}))) for i in range(len(touched)))
+    return AdlGround(tuple(frozenset(t - derived) for t in touched), supports, derived)
 
 
 def order_facts(grounded: Grounded) -> list[Symbol]:
     """``aid(A,I)`` (1-based position), the per-fluent chains first/next/last and
     ``chained(F)`` for every fluent some candidate mentions or changes."""
-    task, actions = grounded.task, grounded.actions
+    task, actions, adl = grounded.task, grounded.actions, grounded.adl
     facts = [Function("aid", [act, Number(i)]) for i, act in enumerate(actions, start=1)]
     touching: dict[int, list[int]] = {}
     for i in range(len(actions)):
-        for fluent in {*task.pre[i], *task.npre[i], *task.add[i], *task.delete[i]}:
+        mentioned = {*task.pre[i], *task.npre[i], *task.add[i], *task.delete[i]}
+        if adl is not None:
+            mentioned = (mentioned | adl.touched[i] | adl.support[i]) - adl.derived
+        for fluent in mentioned:
             touching.setdefault(fluent, []).append(i)
     for fluent, chain in touching.items():
         f = grounded.fluents[fluent]
@@ -102,6 +175,9 @@ def order_facts(grounded: Grounded) -> list[Symbol]:
         for a, b in zip(chain, chain[1:]):
             facts.append(Function("next", [f, actions[a], actions[b]]))
         facts.append(Function("last", [f, actions[chain[-1]]]))
+    if adl is not None:
+        facts.extend(Function("dsupp", [actions[i], grounded.fluents[f]])
+                     for i in range(len(actions)) for f in sorted(adl.support[i]))
     return facts
 
 

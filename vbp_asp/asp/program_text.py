@@ -50,7 +50,7 @@ def program_text(task: Task, pins: Pins | None, mode: str, horizon: int,
     lines += [f"{symbol}." for symbol in compiled.facts]
     lines += [f"{symbol}." for symbol in derived_facts(task, compiled, letter)]
     lines += ["", compiled.rules]
-    encodings = unroll_files(encoding_files(letter))
+    encodings = unroll_files(encoding_files(letter, compiled.strips))
     encodings = encodings.replace("#const horizon=1.", f"#const horizon={horizon}.", 1)
     if letter == "S":  # the order inside a parallel step, for `vbp-asp decode`
         encodings += "\n#show aid(A,N) : occurs(A,_), aid(A,N).\n"
@@ -62,7 +62,7 @@ def derived_facts(task: Task, compiled: CompiledTask, letter: str) -> list[Symbo
     driver computes them: ``aid/2``, ``first/2``, ``next/3``, ``last/2``,
     ``chained/1`` (the action order), ``mutex/2``, ``mutex_exact/1`` and, in
     mode O, ``lmcut/1``, ``lm/2``, ``lm_disjoint`` (redundant constraints)."""
-    session = HorizonSession(compiled, encoding_files(letter), [], SolveStats(),
+    session = HorizonSession(compiled, encoding_files(letter, compiled.strips), [], SolveStats(),
                              size_stats=False)
     ground = session.ground_base()
     assert session.base is not None

@@ -157,13 +157,14 @@ class HorizonSession:
         true initially and deleted by no reachable action.
         """
         atoms = self._ctl.symbolic_atoms
-        deleted = ({sa.symbol.arguments[1] for sa in atoms.by_signature("del", 2)}
+        deleted = ({sa.symbol.arguments[1] for name in ("del", "cdel")  # cdel: conditional
+                    for sa in atoms.by_signature(name, 2)}
                    if any(not literal.positive for literal in goal) else set())
         missing: list[Literal] = []
         for literal in goal:
             fluent = fluent_symbol(literal.atom)
-            if literal.positive:
-                if atoms[Function("reach", [fluent])] is None:
+            if literal.positive:  # a static atom true initially is no fluent: no reach/1
+                if not any(atoms[Function(p, [fluent])] for p in ("reach", "static")):
                     missing.append(literal)
             elif atoms[Function("init", [fluent])] is not None and fluent not in deleted:
                 missing.append(literal)

@@ -29,6 +29,7 @@ from vbp_asp.pddl.loader import load_domain, load_task
 from vbp_asp.pddl.planfile import format_plan, parse_plan_positions
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
+from vbp_asp.solver.prepare import ADL_NOTE
 from vbp_asp.solver.solve import solve
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.catalog import Catalog, CatalogRun, export_file_name, load_catalog, run_catalog
@@ -104,6 +105,8 @@ def run_plan(args: argparse.Namespace) -> int:
     limit = run_limit(args.timeout, real_process=not args.in_process)
     with hard_deadline(limit, expired, enabled=not args.in_process) as deadline:
         task = load_task(args.domain, args.problem)
+        if not task.is_strips and not args.quiet:
+            _err(f"note: {ADL_NOTE}")
         derive_started = time.perf_counter()
         views, hierarchy = resolve_views(args.views, task)
         loaded["views"] = views

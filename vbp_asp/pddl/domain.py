@@ -1,9 +1,10 @@
 """The domain file: ``(define (domain NAME) ...)`` -> :class:`Domain`.
 
 Sections may come in any order (Fast Downward only warns about the order
-either); each may appear once, ``:action`` any number of times. They are
-processed in dependency order: types, constants, predicates, functions,
-actions. Decisions (all as in Fast Downward unless said otherwise):
+either); each may appear once, ``:action`` and ``:derived`` any number of
+times. They are processed in dependency order: types, constants, predicates,
+functions, derived predicates (then their stratification is checked), actions.
+Decisions (all as in Fast Downward unless said otherwise):
 
 * without ``:types`` every object and parameter has type ``object``; a type
   used but not declared in ``:types`` is an error at its use (Fast Downward
@@ -16,7 +17,7 @@ actions. Decisions (all as in Fast Downward unless said otherwise):
   those) and parameters.
 * in an action, a delete effect equal to one of its add effects is dropped
   (add-after-delete semantics, exactly what Fast Downward does); repeated
-  literals are kept once.
+  literals and formulas are kept once; so in each conditional effect.
 * actions and predicates live in separate namespaces.
 """
 
@@ -26,7 +27,14 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from vbp_asp.errors import InputFileError, SourcePos
-from vbp_asp.pddl.formulas import Effects, Scope, parse_condition, parse_effect
+from vbp_asp.pddl.adl import (
+    Effects,
+    check_stratified,
+    derived_positions,
+    parse_derived,
+    parse_effect,
+)
+from vbp_asp.pddl.formulas import Scope, parameters, parse_condition
 from vbp_asp.pddl.lexer import tokenize
 from vbp_asp.pddl.sexpr import Cursor, SList, Source, Word, read_expression
 from vbp_asp.pddl.symbols import (
@@ -38,9 +46,11 @@ from vbp_asp.pddl.symbols import (
     parse_requirements,
     typed_list,
 )
+from vbp_asp.task.formula import Formula
 from vbp_asp.task.model import (
     ROOT_TYPE,
     Action,
+    DerivedPredicate,
     Equality,
     Literal,
     Predicate,
@@ -48,7 +58,7 @@ from vbp_asp.task.model import (
 )
 
 _SECTIONS = (":requirements", ":types", ":constants", ":predicates", ":functions")
-_UNSUPPORTED_SECTIONS = (":derived", ":durative-action", ":constraints", ":process",
+_UNSUPPORTED_SECTIONS = (":durative-action", ":constraints", ":process",
                          ":event", ":timeless", ":extends", ":axiom")
 _ACTION_FIELDS = (":parameters", ":precondition", ":effect")
 
@@ -57,7 +67,8 @@ _ACTION_FIELDS = (":parameters", ":precondition", ":effect")
 class Domain:
     """A parsed domain; ``constant_pos`` keeps where constants were declared (for
     messages), ``undeclared`` the requirements used without being declared (already
-    warned about, so the problem does not warn again)."""
+    warned about, so the problem does not warn again), ``derived`` the rules of
+    the derived predicates in file order."""
 
     name: str
     path: str
@@ -69,6 +80,7 @@ class Domain:
     functions: Mapping[str, Predicate]
     actions: tuple[Action, ...]
     undeclared: frozenset[str] = frozenset()
+    derived: tuple[DerivedPredicate, ...] = ()
 
     def type_table(self) -> TypeTable:
         return TypeTable(self.types)
@@ -94,16 +106,19 @@ def parse_root(text: str, src: Source, kind: str) -> tuple[Cursor, Word]:
     return cur, name
 
 
-def _sections(cur: Cursor) -> tuple[dict[str, SList], list[SList]]:
+def _sections(cur: Cursor) -> tuple[dict[str, SList], list[SList], list[SList]]:
     src = cur.src
     sections: dict[str, SList] = {}
     actions: list[SList] = []
+    derived: list[SList] = []
     expected = "a domain section like '(:predicates ...)' or '(:action ...)'"
     while not cur.done():
         lst = cur.sublist(expected)
         key = Cursor(src, lst).word(expected)
         if key.text == ":action":
             actions.append(lst)
+        elif key.text == ":derived":
+            derived.append(lst)
         elif key.text in _UNSUPPORTED_SECTIONS:
             raise src.unsupported(key, key.text)
         elif key.text in _SECTIONS:
@@ -113,14 +128,14 @@ def _sections(cur: Cursor) -> tuple[dict[str, SList], list[SList]]:
         else:
             raise src.syntax(key, f"expected a domain section (one of "
                                   f"{', '.join(_SECTIONS)}, :action), got '{key.text}'")
-    return sections, actions
+    return sections, actions, derived
 
 
 def parse_domain(text: str, path: str = "domain.pddl") -> Domain:
     """Parse a domain file's text (``path`` is only used in messages)."""
     src = Source(path)
     cur, name = parse_root(text, src, "domain")
-    sections, action_lists = _sections(cur)
+    sections, action_lists, derived_lists = _sections(cur)
     reqs = Requirements({":strips"})
     if ":requirements" in sections:
         reqs.declared = parse_requirements(Cursor(src, sections[":requirements"], 1))
@@ -133,10 +148,13 @@ def parse_domain(text: str, path: str = "domain.pddl") -> Domain:
     predicates = _parse_signatures(src, sections.get(":predicates"), table, reqs, "predicate")
     functions = _parse_functions(src, sections.get(":functions"), table, reqs)
     sig = Signature(predicates, functions, table, constants, "constant")
+    derived = tuple(parse_derived(src, lst, sig, reqs) for lst in derived_lists)
+    check_stratified(derived)
+    positions = derived_positions(derived)
     actions: list[Action] = []
     seen: dict[str, SourcePos] = {}
     for lst in action_lists:
-        action = _parse_action(src, lst, sig, reqs)
+        action = _parse_action(src, lst, sig, reqs, positions)
         assert action.pos is not None
         if action.name in seen:
             raise duplicate("action", action.name, action.pos, seen[action.name])
@@ -144,7 +162,7 @@ def parse_domain(text: str, path: str = "domain.pddl") -> Domain:
         actions.append(action)
     undeclared = reqs.warn_undeclared()
     return Domain(name.text, path, frozenset(reqs.declared), types, constants, constant_pos,
-                  predicates, functions, tuple(actions), undeclared)
+                  predicates, functions, tuple(actions), undeclared, derived)
 
 
 def _parse_types(src: Source, lst: SList | None, reqs: Requirements
@@ -211,17 +229,6 @@ def read_objects(src: Source, lst: SList, table: TypeTable, reqs: Requirements,
         positions[name] = src.pos(entry.word)
 
 
-def _parameters(src: Source, cur: Cursor, table: TypeTable, reqs: Requirements,
-                owner: str) -> tuple[TypedName, ...]:
-    params: dict[str, TypedName] = {}
-    for entry in typed_list(cur, "a variable like '?x'", variables=True):
-        name = entry.word.text
-        if name in params:
-            raise src.semantic(entry.word, f"duplicate parameter '{name}' in {owner}")
-        params[name] = TypedName(name, table.resolve(src, entry.types, reqs))
-    return tuple(params.values())
-
-
 def _parse_signatures(src: Source, lst: SList | None, table: TypeTable, reqs: Requirements,
                       kind: str) -> dict[str, Predicate]:
     result: dict[str, Predicate] = {}
@@ -245,7 +252,7 @@ def _add_signature(src: Source, item: object, table: TypeTable, reqs: Requiremen
     if name in seen:
         raise duplicate(kind, name, src.pos(word), seen[name])
     seen[name] = src.pos(word)
-    result[name] = Predicate(name, _parameters(src, cur, table, reqs, f"{kind} '{name}'"))
+    result[name] = Predicate(name, parameters(src, cur, table, reqs, f"{kind} '{name}'"))
     return result[name]
 
 
@@ -269,7 +276,8 @@ def _parse_functions(src: Source, lst: SList | None, table: TypeTable, reqs: Req
     return result
 
 
-def _parse_action(src: Source, lst: SList, sig: Signature, reqs: Requirements) -> Action:
+def _parse_action(src: Source, lst: SList, sig: Signature, reqs: Requirements,
+                  derived: Mapping[str, SourcePos]) -> Action:
     cur = Cursor(src, lst, 1)
     name_word = cur.word("an action name")
     name = check_name(src, name_word, "an action name")
@@ -284,14 +292,17 @@ def _parse_action(src: Source, lst: SList, sig: Signature, reqs: Requirements) -
         fields[key.text] = cur.sublist(f"a list '(...)' after '{key.text}'")
     params: tuple[TypedName, ...] = ()
     if ":parameters" in fields:
-        params = _parameters(src, Cursor(src, fields[":parameters"]), sig.types, reqs,
-                             f"action '{name}'")
+        params = parameters(src, Cursor(src, fields[":parameters"]), sig.types, reqs,
+                            f"action '{name}'")
     scope = Scope(src, sig, {p.name: p.types for p in params}, reqs)
     literals: list[Literal] = []
     equalities: list[Equality] = []
+    formulas: list[Formula] = []
     if ":precondition" in fields:
-        literals, equalities = parse_condition(scope, fields[":precondition"])
-    effects = parse_effect(scope, fields[":effect"]) if ":effect" in fields else Effects()
+        literals, equalities, formulas = parse_condition(scope, fields[":precondition"])
+    effects = Effects()
+    if ":effect" in fields:
+        effects = parse_effect(scope, fields[":effect"], derived)
     adds, dels, costs = effects.adds, effects.dels, effects.costs
     add_set = set(adds)
     return Action(
@@ -303,4 +314,6 @@ def _parse_action(src: Source, lst: SList, sig: Signature, reqs: Requirements) -
         del_effects=tuple(a for a in dict.fromkeys(dels) if a not in add_set),
         cost=tuple(costs),
         pos=src.pos(name_word),
+        conditions=tuple(dict.fromkeys(formulas)),
+        effects=tuple(effects.conditional),
     )

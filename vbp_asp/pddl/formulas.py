@@ -1,17 +1,26 @@
-"""Preconditions, goals and effects: conjunctions of literals, checked.
+"""Preconditions, goals and the conditions of effects: literals and formula trees, checked.
 
-The supported fragment (SPEC §2) is parsed here and everything outside it is
-rejected at its keyword with :class:`~vbp_asp.errors.UnsupportedFeatureError`:
+The fragment (SPEC §2) is parsed here and everything outside it is rejected at
+its keyword with :class:`~vbp_asp.errors.UnsupportedFeatureError`. A condition
+(precondition, goal, condition of a ``when``, body of a derived predicate) is
+read by :func:`parse_condition` as three parts of one conjunction:
 
-* conditions (preconditions, goals): ``(and ...)`` (nested ones flattened),
-  atoms, ``(not atom)``, and in preconditions ``(= t u)`` / ``(not (= t u))``;
-* effects: ``(and ...)``, atoms (add), ``(not atom)`` (delete) and
-  ``(increase (total-cost) N)`` with ``N`` a non-negative integer or a static
-  function term such as ``(road-length ?from ?to)``.
+* literals: atoms and ``(not atom)`` at the top of the (flattened) ``and``;
+* equalities: ``(= t u)`` / ``(not (= t u))`` there (not at the top of a goal);
+* formulas: every other top-level conjunct (``or``, ``imply``, ``forall``,
+  ``exists``, ``not`` over a non-atom) as one tree of
+  :mod:`vbp_asp.task.formula` (``Lit``, ``Eq``, ``And``, ``Or``, ``Not``,
+  ``Imply``, ``Forall``, ``Exists``; the negation of a literal is a literal).
 
-Every term must be a parameter of the enclosing action or a declared
-object/constant of a fitting type; predicates and functions must exist with the
-arity used. Positions in errors are those of the offending token.
+So a STRIPS condition has no formula at all. Quantified variables are typed
+like parameters and are in scope in their body only (an inner variable
+shadows an outer one of the same name). Numeric comparisons, ``preference``
+and ``when`` in a condition stay unsupported. Effects and derived predicates
+are in :mod:`vbp_asp.pddl.adl`.
+
+Every term must be a variable in scope or a declared object/constant of a
+fitting type; predicates and functions must exist with the arity used.
+Positions in errors are those of the offending token.
 """
 
 from __future__ import annotations
@@ -19,11 +28,13 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
-from vbp_asp.pddl.sexpr import Cursor, Node, SList, Source, Word, describe
-from vbp_asp.pddl.symbols import Requirements, Signature, type_str
-from vbp_asp.task.model import ROOT_TYPE, Atom, CostTerm, Equality, Literal, Predicate
+from vbp_asp.pddl.sexpr import Cursor, Node, SList, Source, Word
+from vbp_asp.pddl.symbols import Requirements, Signature, TypeTable, type_str, typed_list
+from vbp_asp.task.formula import And, Eq, Exists, Forall, Formula, Imply, Lit, Not, Or
+from vbp_asp.task.model import ROOT_TYPE, Atom, Equality, Literal, Predicate, TypedName
 
-#: Condition keywords outside the fragment -> the feature name reported.
+#: Condition keywords outside the fragment -> the feature name reported (the first
+#: four only where literals alone are allowed: ``literals_only``).
 _UNSUPPORTED_CONDITIONS = {
     "or": "or", "imply": "imply", "forall": "forall", "exists": "exists",
     "when": "when", "preference": "preference",
@@ -31,32 +42,48 @@ _UNSUPPORTED_CONDITIONS = {
     "<=": "numeric comparison", ">=": "numeric comparison",
 }
 
-#: Effect keywords outside the fragment -> the feature name reported.
-_UNSUPPORTED_EFFECTS = {
-    "forall": "forall", "when": "when", "or": "or", "exists": "exists",
-    "decrease": "decrease", "assign": "assign", "scale-up": "scale-up",
-    "scale-down": "scale-down",
-}
+#: Keywords that start a formula tree (as a top-level conjunct or under ``not``).
+_TREES = frozenset({"and", "or", "imply", "forall", "exists"})
+
+#: The requirement each formula keyword needs.
+_NEEDS = {"or": ":disjunctive-preconditions", "imply": ":disjunctive-preconditions",
+          "not": ":disjunctive-preconditions", "forall": ":universal-preconditions",
+          "exists": ":existential-preconditions"}
+
+#: Deepest nesting of a formula tree: the model's formula functions recurse.
+MAX_DEPTH = 200
 
 _ARITHMETIC = {"+", "-", "*", "/"}
 
 
-def _plural(n: int, noun: str) -> str:
+def plural(n: int, noun: str) -> str:
     return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
 
 
 @dataclass(frozen=True)
 class Scope:
-    """Where a formula is read: its file, what it may name, the variables in scope."""
+    """Where a formula is read: its file, what it may name, the variables in scope
+    (as written -> types) and ``renames`` (as written -> name in the model, for
+    effect variables renamed apart from the ones they shadow)."""
 
     src: Source
     sig: Signature
     variables: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     reqs: Requirements | None = None
+    renames: Mapping[str, str] = field(default_factory=dict)
 
     def need(self, flag: str, where: Word) -> None:
         if self.reqs is not None:
             self.reqs.need(flag, self.src.pos(where))
+
+    def inner(self, variables: tuple[TypedName, ...], renames: Mapping[str, str] | None = None
+              ) -> Scope:
+        """This scope with ``variables`` added (shadowing those of the same name);
+        ``renames``: the model names of some of them (default: as written)."""
+        names = {v.name for v in variables}
+        kept = {k: v for k, v in self.renames.items() if k not in names}
+        return Scope(self.src, self.sig, {**self.variables, **{v.name: v.types for v in variables}},
+                     self.reqs, {**kept, **(renames or {})})
 
     def term(self, node: Node, owner_kind: str, owner: str, index: int,
              required: tuple[str, ...]) -> str:
@@ -68,7 +95,7 @@ class Scope:
         if text.startswith("?"):
             if text not in self.variables:
                 raise src.semantic(node, f"unknown variable '{text}'")
-            return text
+            return self.renames.get(text, text)
         declared = self.sig.objects.get(text)
         kind = self.sig.object_kind
         if declared is None:
@@ -85,7 +112,7 @@ class Scope:
         args = lst.items[1:]
         if len(args) != signature.arity:
             raise self.src.semantic(head, f"{kind} '{signature.name}' takes "
-                                          f"{_plural(signature.arity, 'argument')}, "
+                                          f"{plural(signature.arity, 'argument')}, "
                                           f"got {len(args)}")
         params = signature.parameters
         terms = [self.term(args[i], kind, signature.name, i + 1, params[i].types)
@@ -121,7 +148,31 @@ class Scope:
         return self.src.semantic(head, f"unknown predicate '{name}'")
 
 
-def _head(scope: Scope, node: Node, what: str) -> tuple[SList, Word] | None:
+def parameters(src: Source, cur: Cursor, table: TypeTable, reqs: Requirements | None,
+               owner: str, noun: str = "parameter") -> tuple[TypedName, ...]:
+    """The rest of ``cur`` as typed variables (``?x ?y - t ?z``; untyped: ``object``);
+    a variable twice is an error at the second."""
+    params: dict[str, TypedName] = {}
+    for entry in typed_list(cur, "a variable like '?x'", variables=True):
+        name = entry.word.text
+        if name in params:
+            raise src.semantic(entry.word, f"duplicate {noun} '{name}' in {owner}")
+        params[name] = TypedName(name, table.resolve(src, entry.types, reqs))
+    return tuple(params.values())
+
+
+def quantified(scope: Scope, lst: SList, keyword: Word) -> tuple[tuple[TypedName, ...], Node]:
+    """``(KEYWORD (?x - t ...) BODY)`` -> the variables and the body node."""
+    src, word = scope.src, keyword.text
+    cur = Cursor(src, lst, 1)
+    variables = cur.sublist(f"a variable list '(...)' after '{word}'")
+    body = cur.take(f"a body after the variables of '{word}'")
+    cur.end()
+    return parameters(src, Cursor(src, variables), scope.sig.types, scope.reqs,
+                      f"'{word}'", "variable"), body
+
+
+def head_of(scope: Scope, node: Node, what: str) -> tuple[SList, Word] | None:
     """The list and its head word; ``None`` for ``()`` (the empty conjunction)."""
     if not isinstance(node, SList):
         raise scope.src.syntax(node, f"expected {what} '(...)', got '{node.text}'")
@@ -133,28 +184,31 @@ def _head(scope: Scope, node: Node, what: str) -> tuple[SList, Word] | None:
     return node, head
 
 
-def parse_condition(scope: Scope, node: Node, goal: bool = False
-                    ) -> tuple[list[Literal], list[Equality]]:
-    """A precondition (``goal=False``) or goal as literals and equalities."""
-    literals: list[Literal] = []
-    equalities: list[Equality] = []
+def parse_condition(scope: Scope, node: Node, goal: bool = False, *, literals_only: bool = False
+                    ) -> tuple[list[Literal], list[Equality], list[Formula]]:
+    """A precondition (``goal=False``) or goal as literals, equalities and formulas
+    (see the module's description; ``goal``: no equality at the top).
+    ``literals_only``: a formula is unsupported, at its keyword."""
+    parts: tuple[list[Literal], list[Equality], list[Formula]] = ([], [], [])
     # Depth first, left to right, on an explicit stack: nesting depth is unlimited.
     todo: list[tuple[Node, bool]] = [(node, True)]
     while todo:
         item, positive = todo.pop()
-        todo.extend(reversed(_condition(scope, item, positive, goal, literals, equalities)))
-    return literals, equalities
+        todo.extend(reversed(_condition(scope, item, positive, goal, literals_only, parts)))
+    return parts
 
 
-def _condition(scope: Scope, node: Node, positive: bool, goal: bool,
-               literals: list[Literal], equalities: list[Equality]) -> list[tuple[Node, bool]]:
-    """Read one condition node; returns the sub-conditions still to read."""
-    found = _head(scope, node, "a condition")
+def _condition(scope: Scope, node: Node, positive: bool, goal: bool, literals_only: bool,
+               parts: tuple[list[Literal], list[Equality], list[Formula]]
+               ) -> list[tuple[Node, bool]]:
+    """Read one top-level conjunct; returns the sub-conjuncts still to read."""
+    found = head_of(scope, node, "a condition")
     if found is None:
         return []
     lst, head = found
     src = scope.src
     name = head.text
+    literals, equalities, formulas = parts
     if name == "and":
         if not positive:
             raise src.unsupported(head, "negated and")
@@ -163,22 +217,21 @@ def _condition(scope: Scope, node: Node, positive: bool, goal: bool,
         cur = Cursor(src, lst, 1)
         inner = cur.take("a condition after 'not'")
         cur.end()
-        return [(inner, not positive)]
-    if name == "=":
+        if literals_only or not (isinstance(inner, SList) and inner.head() in _TREES):
+            return [(inner, not positive)]
+        formula = formula_tree(scope, lst)
+        formulas.append(formula if positive else negation(scope, head, formula))
+    elif name == "=":
         if goal:
             raise src.unsupported(head, "equality in goal")
-        cur = Cursor(src, lst, 1)
-        left, right = cur.take("a term after '='"), cur.take("a second term after '='")
-        cur.end()
-        if isinstance(left, SList) or isinstance(right, SList):
-            raise src.unsupported(head, "numeric comparison")
-        scope.need(":equality", head)
-        equalities.append(Equality(scope.term(left, "", "=", 1, (ROOT_TYPE,)),
-                                   scope.term(right, "", "=", 2, (ROOT_TYPE,)), positive))
+        equalities.append(_equality(scope, lst, head, positive))
     elif name in scope.sig.predicates:
         if not positive:
             scope.need(":negative-preconditions", head)
         literals.append(Literal(scope.atom(lst, scope.sig.predicates[name]), positive))
+    elif name in _TREES and not literals_only:
+        assert positive  # a negated tree is read whole, at its 'not'
+        formulas.append(formula_tree(scope, lst))
     elif name in _UNSUPPORTED_CONDITIONS:
         raise src.unsupported(head, _UNSUPPORTED_CONDITIONS[name])
     else:
@@ -186,82 +239,73 @@ def _condition(scope: Scope, node: Node, positive: bool, goal: bool,
     return []
 
 
-@dataclass
-class Effects:
-    """An action's effects: added and deleted atoms, and its cost terms."""
-
-    adds: list[Atom] = field(default_factory=list)
-    dels: list[Atom] = field(default_factory=list)
-    costs: list[CostTerm] = field(default_factory=list)
-
-
-def parse_effect(scope: Scope, node: Node) -> Effects:
-    """An action's ``:effect`` (nested conjunctions flattened)."""
-    effects = Effects()
-    todo = [node]  # an explicit stack, as in parse_condition
-    while todo:
-        todo.extend(reversed(_effect(scope, todo.pop(), effects)))
-    return effects
-
-
-def _effect(scope: Scope, node: Node, out: Effects) -> list[Node]:
-    """Read one effect node; returns the sub-effects of a conjunction still to read."""
-    found = _head(scope, node, "an effect")
-    if found is None:
-        return []
-    lst, head = found
-    name = head.text
-    if name == "and":
-        return lst.items[1:]
-    if name == "not":
-        cur = Cursor(scope.src, lst, 1)
-        inner = cur.take("an atom after 'not'")
-        cur.end()
-        found = _head(scope, inner, "an atom")
-        if found is None:
-            raise scope.src.syntax(inner, "expected an atom after 'not', got '()'")
-        out.dels.append(_effect_atom(scope, *found))
-    elif name == "increase":
-        out.costs.append(_increase(scope, lst, head))
-    else:
-        out.adds.append(_effect_atom(scope, lst, head))
-    return []
-
-
-def _effect_atom(scope: Scope, lst: SList, head: Word) -> Atom:
-    name = head.text
-    if name in scope.sig.predicates:
-        return scope.atom(lst, scope.sig.predicates[name])
-    if name in _UNSUPPORTED_EFFECTS:
-        raise scope.src.unsupported(head, _UNSUPPORTED_EFFECTS[name])
-    if name in ("and", "not", "increase"):
-        raise scope.src.syntax(head, f"expected an atom, got '{name}'")
-    if name == "=":
-        raise scope.src.semantic(head, "'=' is not allowed in an effect")
-    raise scope.unknown_predicate(head)
-
-
-def _increase(scope: Scope, lst: SList, head: Word) -> CostTerm:
-    """``(increase (total-cost) N)`` -> one cost term."""
+def _equality(scope: Scope, lst: SList, head: Word, positive: bool) -> Equality:
     src = scope.src
     cur = Cursor(src, lst, 1)
-    target = cur.take("'(total-cost)'")
-    fname = target.items[0] if isinstance(target, SList) and target.items else None
-    if not isinstance(target, SList) or not isinstance(fname, Word):
-        raise src.syntax(target, f"expected '(total-cost)', got {describe(target)}")
-    if fname.text != "total-cost":
-        if fname.text in scope.sig.functions:
-            raise src.unsupported(fname, "numeric fluents")
-        raise src.semantic(fname, f"unknown function '{fname.text}'")
-    if len(target.items) > 1:
-        raise src.semantic(fname, f"function 'total-cost' takes 0 arguments, "
-                                  f"got {len(target.items) - 1}")
-    value = cur.take("a cost (a non-negative integer or a function term)")
+    left, right = cur.take("a term after '='"), cur.take("a second term after '='")
     cur.end()
-    scope.need(":action-costs", head)
-    if isinstance(value, Word) and value.text[0] in "0123456789+-.":
-        return CostTerm(constant=parse_natural(src, value, "an action cost"))
-    return CostTerm(function=scope.function_term(value))
+    if isinstance(left, SList) or isinstance(right, SList):
+        raise src.unsupported(head, "numeric comparison")
+    scope.need(":equality", head)
+    return Equality(scope.term(left, "", "=", 1, (ROOT_TYPE,)),
+                    scope.term(right, "", "=", 2, (ROOT_TYPE,)), positive)
+
+
+def negation(scope: Scope, word: Word, formula: Formula) -> Formula:
+    """``(not formula)``: a literal or equality with the other sign, the item of a
+    negation, else a :class:`Not` (a disjunctive precondition)."""
+    if isinstance(formula, Lit):
+        lit = formula.literal
+        if lit.positive:
+            scope.need(":negative-preconditions", word)
+        return Lit(Literal(lit.atom, not lit.positive))
+    if isinstance(formula, Eq):
+        eq = formula.equality
+        return Eq(Equality(eq.left, eq.right, not eq.positive))
+    if isinstance(formula, Not):
+        return formula.item
+    scope.need(_NEEDS["not"], word)
+    return Not(formula)
+
+
+def formula_tree(scope: Scope, node: Node, depth: int = 0) -> Formula:
+    """``node`` as one formula tree (``()`` is the empty conjunction, true)."""
+    found = head_of(scope, node, "a condition")
+    if found is None:
+        return And(())
+    lst, head = found
+    src = scope.src
+    if depth >= MAX_DEPTH:
+        raise src.semantic(head, f"formula nested deeper than {MAX_DEPTH} levels")
+    name = head.text
+    if name in ("and", "or"):
+        if name == "or":
+            scope.need(_NEEDS[name], head)
+        items = tuple(formula_tree(scope, item, depth + 1) for item in lst.items[1:])
+        return And(items) if name == "and" else Or(items)
+    if name in ("not", "imply"):
+        cur = Cursor(src, lst, 1)
+        first = cur.take("a condition after 'not'" if name == "not"
+                         else "a condition after 'imply'")
+        second = None if name == "not" else cur.take("a second condition after 'imply'")
+        cur.end()
+        left = formula_tree(scope, first, depth + 1)
+        if second is None:
+            return negation(scope, head, left)
+        scope.need(_NEEDS[name], head)
+        return Imply(left, formula_tree(scope, second, depth + 1))
+    if name in ("forall", "exists"):
+        scope.need(_NEEDS[name], head)
+        variables, body = quantified(scope, lst, head)
+        inner = formula_tree(scope.inner(variables), body, depth + 1)
+        return Forall(variables, inner) if name == "forall" else Exists(variables, inner)
+    if name == "=":
+        return Eq(_equality(scope, lst, head, True))
+    if name in scope.sig.predicates:
+        return Lit(Literal(scope.atom(lst, scope.sig.predicates[name])))
+    if name in _UNSUPPORTED_CONDITIONS:
+        raise src.unsupported(head, _UNSUPPORTED_CONDITIONS[name])
+    raise scope.unknown_predicate(head)
 
 
 #: Largest number accepted: clingo's integers are 32-bit signed.

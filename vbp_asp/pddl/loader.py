@@ -58,5 +58,6 @@ def parse_goal(text: str, task: Task, path: str = "<goal>", line: int = 1,
 
 
 def replace_goal(task: Task, goal: tuple[Literal, ...]) -> Task:
-    """``task`` with its goal replaced (everything else shared)."""
-    return dataclasses.replace(task, goal=tuple(goal))
+    """``task`` with its goal replaced by the literals ``goal`` (its goal formulas
+    dropped too; everything else shared)."""
+    return dataclasses.replace(task, goal=tuple(goal), goal_conditions=())

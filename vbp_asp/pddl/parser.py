@@ -26,7 +26,8 @@ __all__ = ["Domain", "parse_domain", "parse_goal_formula", "parse_problem"]
 
 def parse_goal_formula(text: str, task: Task, path: str = "<goal>", line: int = 1,
                        col: int = 1) -> tuple[Literal, ...]:
-    """A goal formula (a literal or a conjunction of literals) over ``task``'s names.
+    """A goal formula (a literal or a conjunction of literals) over ``task``'s names
+    (``or``, ``forall``, ... are unsupported here, at their keyword).
 
     ``line``/``col`` is where ``text`` starts inside ``path`` (e.g. a YAML
     scalar), so errors point into that file.
@@ -35,5 +36,5 @@ def parse_goal_formula(text: str, task: Task, path: str = "<goal>", line: int = 
     tokens = tokenize(text, line, col)
     root = read_expression(tokens, src, end="end of goal formula")
     sig = Signature(task.predicates, task.functions, TypeTable(task.types), task.objects)
-    literals, _ = parse_condition(Scope(src, sig), root, goal=True)
+    literals, _, _ = parse_condition(Scope(src, sig), root, goal=True, literals_only=True)
     return tuple(dict.fromkeys(literals))

@@ -8,15 +8,19 @@ checked against its predicate's signature, including the types of its objects.
 
 ``:init`` holds atoms, ``(not atom)`` (closed world: only checked) and
 ``(= (f o1 ... on) N)`` function values with N a non-negative integer; the
-value of ``total-cost`` is the metric's start and not kept. The goal is a
-conjunction of literals; the only metric is ``(:metric minimize (total-cost))``.
+value of ``total-cost`` is the metric's start and not kept; a derived predicate
+may not appear there. The goal is a condition (:mod:`vbp_asp.pddl.formulas`):
+its literals are the task's ``goal``, its other conjuncts ``goal_conditions``
+(no equality at its top); the only metric is ``(:metric minimize (total-cost))``.
 """
 
 from __future__ import annotations
 
 import logging
+from collections.abc import Mapping
 
 from vbp_asp.errors import SourcePos
+from vbp_asp.pddl.adl import derived_positions
 from vbp_asp.pddl.domain import Domain, parse_root, read_objects
 from vbp_asp.pddl.formulas import Scope, parse_condition, parse_natural
 from vbp_asp.pddl.sexpr import Cursor, SList, Source, Word, describe
@@ -66,11 +70,11 @@ def parse_problem(text: str, domain: Domain, path: str = "problem.pddl") -> Task
         read_objects(src, sections[":objects"], table, reqs, objects, positions)
     sig = Signature(domain.predicates, domain.functions, table, objects)
     scope = Scope(src, sig, {}, reqs)
-    init, values = _parse_init(scope, sections[":init"])
+    init, values = _parse_init(scope, sections[":init"], derived_positions(domain.derived))
     goal_cur = Cursor(src, sections[":goal"], 1)
     goal_node = goal_cur.sublist("a goal formula '(...)'")
     goal_cur.end()
-    goal, _ = parse_condition(scope, goal_node, goal=True)
+    goal, _, goal_conditions = parse_condition(scope, goal_node, goal=True)
     metric = ":metric" in sections and _parse_metric(scope, sections[":metric"])
     reqs.warn_undeclared()
     return Task(
@@ -88,6 +92,8 @@ def parse_problem(text: str, domain: Domain, path: str = "problem.pddl") -> Task
         constants=frozenset(domain.constants),
         domain_path=domain.path,
         problem_path=path,
+        goal_conditions=tuple(dict.fromkeys(goal_conditions)),
+        derived=domain.derived,
     )
 
 
@@ -100,7 +106,8 @@ def _check_domain_name(src: Source, lst: SList, domain: Domain) -> None:
                                  f"but the domain file defines '{domain.name}'")
 
 
-def _parse_init(scope: Scope, lst: SList) -> tuple[set[Atom], dict[Atom, int]]:
+def _parse_init(scope: Scope, lst: SList, derived: Mapping[str, SourcePos]
+                ) -> tuple[set[Atom], dict[Atom, int]]:
     src = scope.src
     atoms: dict[Atom, bool] = {}
     values: dict[Atom, int] = {}
@@ -128,6 +135,10 @@ def _parse_init(scope: Scope, lst: SList) -> tuple[set[Atom], dict[Atom, int]]:
             if fact_head.text == "at" and positive:
                 raise src.unsupported(fact_head, "timed initial literals")
             raise scope.unknown_predicate(fact_head)
+        if fact_head.text in derived:
+            raise src.semantic(fact_head, f"predicate '{fact_head.text}' is derived (:derived "
+                                          f"at {derived[fact_head.text]}), so it may not "
+                                          "appear in ':init'")
         atom = scope.atom(fact, predicate)
         if atoms.get(atom, positive) != positive:
             raise src.semantic(fact_head, f"{atom} is both true and false in ':init'")

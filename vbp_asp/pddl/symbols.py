@@ -45,7 +45,9 @@ KNOWN_REQUIREMENTS = frozenset({
 
 #: Flags that include others (PDDL 1.2 ``:adl``; negation came with disjunction).
 _IMPLIED = {
-    ":adl": {":strips", ":typing", ":equality", ":negative-preconditions"},
+    ":adl": {":strips", ":typing", ":equality", ":negative-preconditions",
+             ":disjunctive-preconditions", ":existential-preconditions",
+             ":universal-preconditions", ":quantified-preconditions", ":conditional-effects"},
     ":disjunctive-preconditions": {":negative-preconditions"},
     ":negation": {":negative-preconditions"},
     ":fluents": {":action-costs"},

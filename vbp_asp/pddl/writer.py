@@ -2,10 +2,13 @@
 
 The output re-parses, with the same domain file, to the same objects, initial
 state, function values, goal and metric, so any other planner can run exactly
-the goal vbp-asp ran. Objects that are domain constants must not be declared
-again (Fast Downward rejects duplicates): pass the domain's ``constants`` when
-known; without them, the names used as constants in the action schemas are left
-out (a constant that no action mentions would then be repeated).
+the goal vbp-asp ran (its literals and its ``goal_conditions``, the formulas
+written with :func:`~vbp_asp.task.formula.to_pddl`). Objects that are domain
+constants must not be declared again (Fast Downward rejects duplicates): pass
+the domain's ``constants`` when known; without them, the names used as
+constants in the action schemas (formulas and conditional effects included)
+and the derived rules are left out (a constant that none mentions would then
+be repeated).
 """
 
 from __future__ import annotations
@@ -13,11 +16,13 @@ from __future__ import annotations
 import textwrap
 from collections.abc import Collection, Iterable
 
+from vbp_asp.task.formula import And, Eq, Formula, Imply, Lit, Not, Or, to_pddl
 from vbp_asp.task.model import ROOT_TYPE, Literal, Task, is_variable
 
 
 def schema_constants(task: Task) -> frozenset[str]:
-    """Object names that the action schemas mention (they are domain constants)."""
+    """Object names that the action schemas (their formulas and conditional effects
+    too) and the derived rules mention (they are domain constants)."""
     names: set[str] = set()
     for action in task.actions:
         for atom in action.atoms():
@@ -27,7 +32,37 @@ def schema_constants(task: Task) -> frozenset[str]:
         for term in action.cost:
             if term.function is not None:
                 names.update(term.function.args)
+        for formula in action.conditions:
+            names.update(_terms(formula))
+        for effect in action.effects:
+            for atom in effect.atoms():
+                names.update(atom.args)
+            for eq in effect.equalities:
+                names.update((eq.left, eq.right))
+            for formula in effect.formulas:
+                names.update(_terms(formula))
+    for rule in task.derived:
+        names.update(rule.head.args)
+        names.update(_terms(rule.body))
     return frozenset(n for n in names if not is_variable(n))
+
+
+def _terms(formula: Formula) -> Iterable[str]:
+    """Every term of the atoms and equalities in ``formula``."""
+    if isinstance(formula, Lit):
+        yield from formula.literal.atom.args
+    elif isinstance(formula, Eq):
+        yield from (formula.equality.left, formula.equality.right)
+    elif isinstance(formula, (And, Or)):
+        for item in formula.items:
+            yield from _terms(item)
+    elif isinstance(formula, Not):
+        yield from _terms(formula.item)
+    elif isinstance(formula, Imply):
+        yield from _terms(formula.left)
+        yield from _terms(formula.right)
+    else:
+        yield from _terms(formula.body)
 
 
 def _type_suffix(types: tuple[str, ...]) -> str:
@@ -51,8 +86,15 @@ def _objects(task: Task, skip: Collection[str]) -> Iterable[str]:
 
 
 def problem_to_pddl(task: Task, goal: tuple[Literal, ...] | None = None,
-                    constants: Collection[str] | None = None) -> str:
-    """The problem of ``task`` as PDDL text, with ``goal`` instead of ``task.goal`` if given."""
+                    constants: Collection[str] | None = None,
+                    goal_conditions: tuple[Formula, ...] | None = None) -> str:
+    """The problem of ``task`` as PDDL text, with ``goal`` instead of ``task.goal`` if given.
+
+    The goal conditions written are ``goal_conditions`` if given, else those of the
+    task when its goal is written, else none (a ``goal`` replaces the whole goal).
+    """
+    if goal_conditions is None:
+        goal_conditions = task.goal_conditions if goal is None else ()
     goal = task.goal if goal is None else goal
     skip = (task.constants or schema_constants(task)) if constants is None else constants
     lines = [f"(define (problem {task.problem_name})", f"  (:domain {task.domain_name})"]
@@ -67,6 +109,7 @@ def problem_to_pddl(task: Task, goal: tuple[Literal, ...] | None = None,
     lines.append("  )")
     lines.append("  (:goal (and")
     lines += [f"    {literal}" for literal in goal]
+    lines += [f"    {to_pddl(formula)}" for formula in goal_conditions]
     lines.append("  ))")
     if task.metric:
         lines.append("  (:metric minimize (total-cost))")

@@ -59,13 +59,15 @@ class SearchProblem:
     #: Disjunctive action landmarks of the initial state with their cost shares
     #: (LM-cut's cuts, :meth:`with_landmarks`); empty: the goal-count bound only.
     landmarks: tuple[tuple[tuple[int, ...], int], ...] = ()
+    #: False where the ground task is not exact (``GroundTask.exact``): no search.
+    exact: bool = True
 
     @staticmethod
     def of(ground: GroundTask) -> SearchProblem:
         actions = tuple((_mask(p), _mask(q), _mask(a), _mask(d), c) for p, q, a, d, c in zip(
             ground.pre, ground.npre, ground.add, ground.delete, ground.cost))
         return SearchProblem(actions, _mask(ground.init), _mask(ground.goal),
-                             _mask(ground.ngoal))
+                             _mask(ground.ngoal), exact=ground.exact)
 
     def with_nogoods(self, nogoods: Sequence[Collection[int]], fluents: int) -> SearchProblem:
         """The same task in which every plan escapes each nogood (a set of action
@@ -101,8 +103,8 @@ class SearchProblem:
 
     @property
     def searchable(self) -> bool:
-        """A* needs non-negative costs."""
-        return all(action[4] >= 0 for action in self.actions)
+        """A* needs an exact ground task (STRIPS) and non-negative costs."""
+        return self.exact and all(action[4] >= 0 for action in self.actions)
 
     def stepping(self) -> list[tuple[int, int, int, int, int]]:
         """The actions as (pre, npre, add, keep, cost), keep = ~del: applicable iff

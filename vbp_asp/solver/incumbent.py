@@ -71,8 +71,9 @@ class Incumbent:
         if cost <= self.lower:
             proof = f"optimal: cost {cost} equals the LM-cut lower bound"
         elif self.uniform and found_here:
-            proof = (f"optimal: no plan has fewer than {h} steps (LM-cut bound {self.lower}, "
-                     f"then each horizon refuted) and every action costs {self.c_min}")
+            start = f"LM-cut bound {self.lower}, then " if self.lower else ""
+            proof = (f"optimal: no plan has fewer than {h} steps ({start}each horizon "
+                     f"refuted) and every action costs {self.c_min}")
         else:
             limit = self.step_limit(cost)
             if limit is not None and h >= limit:

@@ -234,7 +234,8 @@ class _Search:
         assert self.best is not None
         cost = self.best.cost
         positive = [c for c in self.ground.cost if c > 0]
-        if self.incumbent.c_min < 0 or not positive or self.zero_tried == cost:
+        if self.incumbent.c_min < 0 or not positive or self.zero_tried == cost \
+                or not self.prepared.compiled.strips:  # no zero-cost relaxation for ADL
             return None
         c_pos = min(positive)
         layers = (cost - 1) // c_pos

@@ -67,7 +67,7 @@ class Prepared:
         probe ``"S"``, zero-cost relaxation ``"Z"``, second portfolio member
         ``"O"``), base grounded, mutexes added; it counts into ``stats`` (time
         and shots). ``extra`` clingo arguments come before the caller's own."""
-        session = HorizonSession(self.compiled, encoding_files(kind),
+        session = HorizonSession(self.compiled, encoding_files(kind, self.compiled.strips),
                                  [*extra, *arguments(self.options)], self.stats,
                                  size_stats=False)
         ground = session.ground_base()
@@ -106,7 +106,8 @@ def prepare_again(task: Task, compiled: CompiledTask, mode: str, options: Solver
 def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions,
            clock: Clock, on_event: EventCallback | None, stats: SolveStats,
            check: bool) -> Prepared | SolveOutcome:
-    session = HorizonSession(compiled, encoding_files(mode), arguments(options), stats)
+    session = HorizonSession(compiled, encoding_files(mode, compiled.strips),
+                             arguments(options), stats)
     ground = session.ground_base()
     if check:
         unreachable = session.unreachable_goals(task.goal)
@@ -114,7 +115,9 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
             return SolveOutcome(Status.UNSOLVABLE, stats=stats,
                                 reason=_unreachable_reason(unreachable[0]))
     bound = None
-    if mode == "O":
+    if mode == "O" and not ground.exact:  # LM-cut reads unconditional effects only
+        bound = LmCut(0, ())
+    elif mode == "O":
         bound = lmcut_of(ground)
         if bound.value is None:
             return SolveOutcome(Status.UNSOLVABLE, stats=stats,
@@ -125,6 +128,12 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
          for nogood in compiled.nogoods], len(ground.fluents))
     return Prepared(task, mode, compiled, options, clock, emitter(on_event, clock), stats,
                     session, ground, problem, Mutexes(task, ground), bound)
+
+
+#: What is off for a task outside STRIPS, and why (the command line says it once).
+ADL_NOTE = ("conditional effects or derived predicates: clingo plans alone; the "
+            "state-space searches, LM-cut, the invariants, landmarks and the zero-cost "
+            "relaxation read STRIPS actions only, so they are off")
 
 
 #: A small task's state space is searched up to this many states, fewer with many
@@ -162,8 +171,8 @@ def base_session(compiled: CompiledTask,
                  args: Sequence[str] = ()) -> tuple[HorizonSession, GroundTask]:
     """A mode-S session on ``compiled`` with ``base`` grounded, and its ground task:
     for questions about a task that are not a solver call (its own statistics)."""
-    session = HorizonSession(compiled, encoding_files("S"), list(args), SolveStats(),
-                             size_stats=False)
+    session = HorizonSession(compiled, encoding_files("S", compiled.strips), list(args),
+                             SolveStats(), size_stats=False)
     return session, session.ground_base()
 
 

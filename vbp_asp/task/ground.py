@@ -36,3 +36,6 @@ class GroundTask:
     init: tuple[int, ...]
     goal: tuple[int, ...]
     ngoal: tuple[int, ...] = ()
+    #: False for a task with conditional effects or derived predicates: the tables
+    #: hold only its unconditional part, so no search or LM-cut may read them.
+    exact: bool = True

@@ -356,7 +356,10 @@ def _refinements(task: Task, candidate: _Candidate) -> tuple[list[_Candidate], l
 
 
 def synthesize_invariants(task: Task, max_candidates: int = MAX_CANDIDATES) -> tuple[Invariant, ...]:
-    """The verified, maximal, non-trivial mutex invariants found for ``task``."""
+    """The verified, maximal, non-trivial mutex invariants found for ``task``
+    (none outside STRIPS: the induction reads unconditional effects only)."""
+    if not task.is_strips:
+        return ()
     queue: deque[_Candidate] = deque()
     added = {a.predicate: len(a.args) for act in task.actions for a in act.add_effects}
     for pred in sorted(added):

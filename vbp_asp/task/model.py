@@ -26,74 +26,12 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 from vbp_asp.errors import SourcePos
+from vbp_asp.task.atoms import ROOT_TYPE, Atom, Equality, Literal, TypedName, is_variable
+from vbp_asp.task.formula import Formula
 
-ROOT_TYPE = "object"
-
-
-def is_variable(term: str) -> bool:
-    """True for an action parameter (``?x``), false for an object name."""
-    return term.startswith("?")
-
-
-@dataclass(frozen=True, order=True)
-class Atom:
-    """A predicate applied to terms, e.g. ``(inside ?o ?c)`` or ``(hot water)``."""
-
-    predicate: str
-    args: tuple[str, ...] = ()
-
-    def substitute(self, binding: Mapping[str, str]) -> Atom:
-        """This atom with every variable in ``binding`` replaced by its value."""
-        return Atom(self.predicate, tuple([binding.get(a, a) for a in self.args]))
-
-    def __str__(self) -> str:
-        return "(" + " ".join((self.predicate, *self.args)) + ")"
-
-
-@dataclass(frozen=True, order=True)
-class Literal:
-    """An atom or its negation (in preconditions and goals)."""
-
-    atom: Atom
-    positive: bool = True
-
-    def holds(self, state: Collection[Atom]) -> bool:
-        """True if the atom is in ``state`` (positive) or not in it (negative)."""
-        return (self.atom in state) == self.positive
-
-    def substitute(self, binding: Mapping[str, str]) -> Literal:
-        """This literal with every variable in ``binding`` replaced by its value."""
-        return Literal(self.atom.substitute(binding), self.positive)
-
-    def __str__(self) -> str:
-        return str(self.atom) if self.positive else f"(not {self.atom})"
-
-
-@dataclass(frozen=True)
-class Equality:
-    """``(= a b)`` (positive) or ``(not (= a b))`` between two terms."""
-
-    left: str
-    right: str
-    positive: bool = True
-
-    def holds(self, binding: Mapping[str, str]) -> bool:
-        """True if ``binding`` makes the two terms equal (positive) or distinct (negative)."""
-        same = binding.get(self.left, self.left) == binding.get(self.right, self.right)
-        return same == self.positive
-
-    def __str__(self) -> str:
-        eq = f"(= {self.left} {self.right})"
-        return eq if self.positive else f"(not {eq})"
-
-
-@dataclass(frozen=True)
-class TypedName:
-    """A parameter or object with its type(s); several types mean ``either``."""
-
-    name: str
-    types: tuple[str, ...] = (ROOT_TYPE,)
-
+__all__ = ["ROOT_TYPE", "Atom", "Equality", "Literal", "TypedName", "is_variable", "Action",
+           "ConditionalEffect", "CostTerm", "DerivedPredicate", "GroundAction", "Nogoods",
+           "Operator", "Pins", "Predicate", "Task", "escapes"]
 
 @dataclass(frozen=True)
 class Predicate:
@@ -116,8 +54,52 @@ class CostTerm:
 
 
 @dataclass(frozen=True)
+class ConditionalEffect:
+    """``(forall (variables) (when condition effects))`` of an action (ADL).
+
+    The condition is the conjunction of ``literals``, ``equalities`` and the
+    other ``formulas`` (:mod:`vbp_asp.task.formula`), evaluated in the state
+    before the step like the precondition; ``variables`` (possibly none) are
+    bound to every object of their types. ``free``: FILTER dropped a literal
+    of the condition, so in that view the effect may or may not take place
+    (a choice of the solver: the only rule that is a relaxation).
+    """
+
+    variables: tuple[TypedName, ...] = ()
+    literals: tuple[Literal, ...] = ()
+    equalities: tuple[Equality, ...] = ()
+    formulas: tuple[Formula, ...] = ()
+    add_effects: tuple[Atom, ...] = ()
+    del_effects: tuple[Atom, ...] = ()
+    free: bool = False
+
+    def atoms(self) -> Iterable[Atom]:
+        """The atoms of the condition's literals and of the effects."""
+        yield from (lit.atom for lit in self.literals)
+        yield from self.add_effects
+        yield from self.del_effects
+
+
+@dataclass(frozen=True)
+class DerivedPredicate:
+    """``(:derived (head ?x ...) body)``: ``head`` holds exactly where ``body`` does
+    (least fixpoint, stratified negation). ``parameters`` type the head's variables."""
+
+    head: Atom
+    parameters: tuple[TypedName, ...]
+    body: Formula
+    pos: SourcePos | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
 class Action:
-    """An action schema; ``pos`` is where it was defined (not part of equality)."""
+    """An action schema; ``pos`` is where it was defined (not part of equality).
+
+    The precondition is the conjunction of ``preconditions``, ``equalities`` and
+    ``conditions`` (the conjuncts that are no literal: ``or``, ``forall``, ...,
+    :mod:`vbp_asp.task.formula`); ``effects`` are the conditional or quantified
+    ones. A STRIPS action has neither.
+    """
 
     name: str
     parameters: tuple[TypedName, ...]
@@ -127,16 +109,24 @@ class Action:
     del_effects: tuple[Atom, ...] = ()
     cost: tuple[CostTerm, ...] = ()
     pos: SourcePos | None = field(default=None, compare=False, repr=False)
+    conditions: tuple[Formula, ...] = ()
+    effects: tuple[ConditionalEffect, ...] = ()
 
     @property
     def parameter_names(self) -> tuple[str, ...]:
         return tuple(p.name for p in self.parameters)
 
     def atoms(self) -> Iterable[Atom]:
-        """Every atom in preconditions and effects."""
+        """Every atom in preconditions and unconditional effects (not in formulas
+        and conditional effects: :meth:`is_strips` says whether there are any)."""
         yield from (lit.atom for lit in self.preconditions)
         yield from self.add_effects
         yield from self.del_effects
+
+    @property
+    def is_strips(self) -> bool:
+        """True without precondition formulas and conditional effects."""
+        return not self.conditions and not self.effects
 
     def bind(self, args: tuple[str, ...]) -> Operator:
         """The ground instance with ``args`` for the parameters, in order (types unchecked)."""
@@ -220,6 +210,16 @@ class Task:
     constants: frozenset[str] = frozenset()
     domain_path: str = ""
     problem_path: str = ""
+    goal_conditions: tuple[Formula, ...] = ()
+    derived: tuple[DerivedPredicate, ...] = ()
+
+    @property
+    def is_strips(self) -> bool:
+        """True for a STRIPS task: no formula beyond literals, no conditional effect,
+        no derived predicate (the state-space searches, LM-cut and the invariants
+        handle these tasks only)."""
+        return not self.goal_conditions and not self.derived and \
+            all(action.is_strips for action in self.actions)
 
     # -- types -----------------------------------------------------------------
 
@@ -258,12 +258,17 @@ class Task:
 
     @cached_property
     def fluent_predicates(self) -> frozenset[str]:
-        """Predicates that some action adds or deletes."""
-        return frozenset(
-            atom.predicate
-            for action in self.actions
-            for atom in (*action.add_effects, *action.del_effects)
-        )
+        """Predicates that some action adds or deletes, and the derived predicates."""
+        changed = {atom.predicate for action in self.actions
+                   for atom in (*action.add_effects, *action.del_effects)}
+        changed.update(atom.predicate for action in self.actions for effect in action.effects
+                       for atom in (*effect.add_effects, *effect.del_effects))
+        return frozenset(changed) | self.derived_predicates
+
+    @cached_property
+    def derived_predicates(self) -> frozenset[str]:
+        """Predicates defined by ``:derived`` rules."""
+        return frozenset(d.head.predicate for d in self.derived)
 
     @cached_property
     def static_predicates(self) -> frozenset[str]:
@@ -282,7 +287,8 @@ class Task:
         return self._schemas[name]
 
     def unmet_goal(self, state: Collection[Atom]) -> Literal | None:
-        """The first goal literal that does not hold in ``state``, None when the goal holds."""
+        """The first goal literal that does not hold in ``state``, None when the goal
+        literals hold (the validator checks ``goal_conditions`` and derived atoms)."""
         for lit in self.goal:
             if not lit.holds(state):
                 return lit

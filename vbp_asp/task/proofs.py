@@ -49,7 +49,8 @@ def analyse_goal(task: Task, invariants: Sequence[Invariant] | None = None) -> U
     atoms in one ground group of a verified invariant (``invariants``, default
     :func:`synthesize_invariants`); positive goal atoms outside the delete
     relaxation; negative goals on atoms true in ``init`` that no reachable
-    action deletes. Every check is sound: None means "not proven", not "solvable".
+    action deletes (the last three on a STRIPS task only). Every check is sound:
+    None means "not proven", not "solvable".
     """
     goal = task.goal
     positive = {lit.atom for lit in goal if lit.positive}
@@ -67,6 +68,8 @@ def analyse_goal(task: Task, invariants: Sequence[Invariant] | None = None) -> U
                 f"{_functional(lit.atom)} is static and {truth} in init",
                 (lit,),
             )
+    if not task.is_strips:  # the invariants and the relaxation below read STRIPS only
+        return None
     for invariant in synthesize_invariants(task) if invariants is None else invariants:
         first: dict[tuple[str, ...], Literal] = {}
         for lit in goal:

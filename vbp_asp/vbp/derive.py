@@ -3,13 +3,17 @@
 The derivation follows Knoblock's ALPINE on the lifted domain, refined by the
 problem's goal, and then places view boundaries where goals enter:
 
+0. **ADL**: a derived predicate stands, wherever it occurs, for the basic
+   predicates it depends on (transitively); a precondition or goal formula
+   is read as its predicates. A conditional effect *reads* the schema's
+   precondition and its own condition.
 1. **Relevance** (with a problem): the goal's fluent predicates are relevant,
-   and so is every fluent precondition of a schema that changes a relevant
-   predicate. The other fluents are *irrelevant*: no schema that can serve the
-   goal reads them. Without a problem every fluent is relevant.
+   and so is every fluent a schema reads to change a relevant predicate. The
+   other fluents are *irrelevant*: no schema that can serve the goal reads
+   them. Without a problem every fluent is relevant.
 2. **Constraints**: a schema that changes a relevant predicate ``e`` ties ``e``
-   to each other relevant predicate it reads or changes, ``x``: ``x`` may not
-   enter a view before ``e`` (edge ``e -> x``).
+   to each other relevant predicate it changes or reads to change ``e``,
+   ``x``: ``x`` may not enter a view before ``e`` (edge ``e -> x``).
 3. **Levels**: the strongly connected components of that graph, each at the
    length of the longest constraint path into it (depth 0 first; incomparable
    components share a level).
@@ -22,7 +26,9 @@ problem's goal, and then places view boundaries where goals enter:
    joined to the level before, 844 with the hand-written views.) Without a
    problem every level is a view.
 5. **Groups**: the static predicates in the first view (they only narrow the
-   bindings), one group per view, the irrelevant fluents in the last view.
+   bindings), one group per view, the irrelevant fluents in the last view;
+   a derived predicate in the group of the first view that holds all the
+   basic predicates it depends on (the static group when they are static).
 
 What this guarantees: every schema that changes a relevant predicate changes
 relevant predicates of one level only, and reads relevant predicates of that
@@ -42,13 +48,14 @@ from __future__ import annotations
 
 import json
 import textwrap
-from collections import defaultdict
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 import yaml
 
+from vbp_asp.task.formula import predicates
 from vbp_asp.task.model import Action, Task
+from vbp_asp.vbp.filter import derived_dependencies
 from vbp_asp.vbp.views import View, ViewSpec, load_views, single_view
 
 #: The ``--views`` argument (and catalog ``views:`` value) that asks for derived views.
@@ -148,60 +155,81 @@ def resolve_views(argument: str | None, task: Task) -> tuple[ViewSpec, Hierarchy
 def derive_hierarchy(task: Task, goal_directed: bool = True) -> Hierarchy:
     """The hierarchy of ``task``; ``goal_directed=False`` ignores the problem's goal
     (every fluent relevant, a view per level), as for a domain without a problem."""
-    fluents = task.fluent_predicates
-    goal = frozenset(lit.atom.predicate for lit in task.goal) & fluents
-    relevant = _relevant(task.actions, fluents, goal) if goal_directed else fluents
-    edges = _constraints(task.actions, fluents, relevant)
+    needs = derived_dependencies(task)
+    fluents = task.fluent_predicates - task.derived_predicates
+
+    def basic(names: Iterable[str]) -> frozenset[str]:
+        names = frozenset(names)
+        return names.union(*(needs[p] for p in names & needs.keys())) - needs.keys()
+
+    named = {lit.atom.predicate for lit in task.goal}.union(
+        *map(predicates, task.goal_conditions))
+    goal = basic(named) & fluents
+    parts = [(a.name, changes, basic(reads) & fluents, all_changes)
+             for a in task.actions for changes, reads, all_changes in _parts(a)]
+    relevant = _relevant(parts, goal) if goal_directed else fluents
+    edges = _constraints(parts, relevant)
     components = _components(relevant, edges)
     depth, witness = _depths(components, edges)
-    by_depth: dict[int, list[int]] = defaultdict(list)
-    for index, d in sorted(depth.items()):
-        by_depth[d].append(index)
-    layers = [by_depth[d] for d in sorted(by_depth)]
+    layers = [[i for i in sorted(depth) if depth[i] == d] for d in sorted(set(depth.values()))]
     if goal_directed:
         layers = _join_at_goals(layers, components, goal)
-    levels = tuple(_level(layer, components, goal, witness) for layer in layers)
-    irrelevant = tuple(sorted(fluents - relevant))
-    note = ""
-    if len(levels) <= 1:
-        note = _why_one_view(components, edges, goal_directed)
-    return Hierarchy(levels=levels, static=tuple(sorted(task.static_predicates)),
-                     irrelevant=irrelevant, goal_directed=goal_directed, note=note)
+    groups = [list(task.static_predicates)]
+    groups += [[p for i in layer for p in components[i]] for layer in layers]
+    groups.append(sorted(fluents - relevant))
+    group_of = {p: k for k, members in enumerate(groups) for p in members}
+    for p in sorted(needs):  # the group of the first view holding its basic predicates
+        groups[max((group_of[q] for q in basic([p])), default=0)].append(p)
+    goal |= named & needs.keys()
+    levels = tuple(Level(tuple(sorted(members)), tuple(sorted(goal.intersection(members))),
+                         tuple(sorted(witness[i] for i in layer if i in witness)))
+                   for layer, members in zip(layers, groups[1:-1]))
+    note = _why_one_view(components, edges, goal_directed) if len(levels) <= 1 else ""
+    return Hierarchy(levels=levels, static=tuple(sorted(groups[0])),
+                     irrelevant=tuple(sorted(groups[-1])), goal_directed=goal_directed,
+                     note=note)
 
 
-def _reads(action: Action, fluents: frozenset[str]) -> frozenset[str]:
-    return frozenset(lit.atom.predicate for lit in action.preconditions) & fluents
+#: A part of a schema: (its name, what the part changes, what it reads, all the schema changes)
+Part = tuple[str, frozenset[str], frozenset[str], frozenset[str]]
 
 
-def _changes(action: Action) -> frozenset[str]:
-    return frozenset(a.predicate for a in (*action.add_effects, *action.del_effects))
+def _parts(action: Action) -> list[tuple[frozenset[str], frozenset[str], frozenset[str]]]:
+    """(changes, reads, every change of the schema): the plain effects with the
+    precondition, then each conditional effect with the precondition and its condition."""
+    reads = frozenset(lit.atom.predicate for lit in action.preconditions).union(
+        *map(predicates, action.conditions))
+    plain = frozenset(a.predicate for a in (*action.add_effects, *action.del_effects))
+    conditional = [(frozenset(a.predicate for a in (*e.add_effects, *e.del_effects)),
+                    reads.union((lit.atom.predicate for lit in e.literals),
+                                *map(predicates, e.formulas)))
+                   for e in action.effects]
+    every = plain.union(*(changes for changes, _ in conditional))
+    return [(changes, needs, every) for changes, needs in [(plain, reads), *conditional]]
 
 
-def _relevant(actions: Iterable[Action], fluents: frozenset[str],
-              goal: frozenset[str]) -> frozenset[str]:
-    """The goal's fluents and, transitively, what schemas changing them read."""
-    schemas = [(_changes(a), _reads(a, fluents)) for a in actions]
+def _relevant(parts: Sequence[Part], goal: frozenset[str]) -> frozenset[str]:
+    """The goal's fluents and, transitively, what schemas read to change them."""
     relevant = set(goal)
     grown = True
     while grown:
         grown = False
-        for changes, reads in schemas:
+        for _, changes, reads, _ in parts:
             if changes & relevant and not reads <= relevant:
                 relevant |= reads
                 grown = True
     return frozenset(relevant)
 
 
-def _constraints(actions: Iterable[Action], fluents: frozenset[str],
-                 relevant: frozenset[str]) -> dict[str, dict[str, Witness]]:
+def _constraints(parts: Sequence[Part], relevant: frozenset[str]
+                 ) -> dict[str, dict[str, Witness]]:
     """earlier -> later -> the schema that ties them (one that reads ``later`` if
     any, the first by name: independent of the order of the domain's schemas)."""
     edges: dict[str, dict[str, Witness]] = {p: {} for p in relevant}
-    for action in actions:
-        changes, reads = _changes(action) & relevant, _reads(action, fluents) & relevant
-        for earlier in changes:
-            for later in (changes | reads) - {earlier}:
-                why = Witness(earlier, later, action.name, later in reads)
+    for name, changes, reads, every in parts:
+        for earlier in changes & relevant:
+            for later in ((every | reads) & relevant) - {earlier}:
+                why = Witness(earlier, later, name, later in reads)
                 known = edges[earlier].get(later)
                 if known is None or (not why.needs, why.schema) < (not known.needs, known.schema):
                     edges[earlier][later] = why
@@ -285,13 +313,6 @@ def _join_at_goals(layers: list[list[int]], components: list[tuple[str, ...]],
             joined.append(pending)  # the levels after the last goal level: one view
             pending = []
     return joined
-
-
-def _level(layer: list[int], components: list[tuple[str, ...]], goal: frozenset[str],
-           witness: Mapping[int, Witness]) -> Level:
-    predicates = tuple(sorted(p for i in layer for p in components[i]))
-    return Level(predicates=predicates, goal=tuple(p for p in predicates if p in goal),
-                 witnesses=tuple(sorted(witness[i] for i in layer if i in witness)))
 
 
 def _why_one_view(components: list[tuple[str, ...]], edges: Mapping[str, Mapping[str, Witness]],

@@ -3,7 +3,7 @@
 A views file names groups of predicates and lists the views as lists of group
 names::
 
-    groups:                       # every predicate of the domain in exactly one group
+    groups:                       # every basic predicate of the domain in exactly one group
       required:   [present]
       elementary: [hot, cold]
       device:     [open, on]
@@ -16,12 +16,22 @@ The file is read with PyYAML's safe loader at the *node* level
 position, so each error points at the offending name as ``path:line:col``;
 and scalars keep their text, so a predicate called ``on`` or ``off`` (YAML
 1.1 booleans) stays a name. Names are case-insensitive, as in PDDL, and are
-lower-cased. Without a views file a task is planned with :func:`single_view`;
-``--views auto`` derives the views instead (:mod:`vbp_asp.vbp.derive`).
+lower-cased.
+
+A derived predicate (``:derived``, declared in ``:predicates`` like any
+other) may be listed in a group, or in none: then it is placed in the first
+view that keeps every basic predicate it depends on, transitively through
+other derived predicates (:func:`~vbp_asp.vbp.filter.derived_dependencies`),
+and in every later view -- in ``View.predicates``; no group names it. (A
+listed one in a view that misses one of those is dropped there by FILTER.)
+A basic predicate in no group is an error. Without a views file a task
+is planned with :func:`single_view`; ``--views auto`` derives the views
+instead (:mod:`vbp_asp.vbp.derive`).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import os
 from collections.abc import Iterable
@@ -32,6 +42,7 @@ import yaml
 from vbp_asp.errors import SourcePos, VbpError, ViewsError
 from vbp_asp.files import read_text
 from vbp_asp.task.model import Task
+from vbp_asp.vbp.filter import derived_dependencies
 
 _TOP_KEYS = ("groups", "views")
 
@@ -144,7 +155,7 @@ class _Checker:
                 raise self.error(root, f"missing key '{key}'")
         groups = self.groups(*entries["groups"])
         views = self.views(*entries["views"], groups)
-        return ViewSpec(groups=tuple(groups.items()), views=views)
+        return ViewSpec(groups=tuple(groups.items()), views=self.place_derived(views, groups))
 
     def mapping(self, node: yaml.MappingNode, what: str) -> dict[str, tuple[yaml.Node, yaml.Node]]:
         """Lower-cased key -> (key node, value node), rejecting bad and repeated keys."""
@@ -191,7 +202,7 @@ class _Checker:
                 owner[predicate] = group
                 names.append(predicate)
             groups[group] = tuple(names)
-        missing = sorted(set(self.task.predicates) - set(owner))
+        missing = sorted(set(self.task.predicates) - set(owner) - self.task.derived_predicates)
         if missing:
             raise self.error(key, "predicates of the domain in no group: " + ", ".join(missing))
         return groups
@@ -221,6 +232,22 @@ class _Checker:
                                              f"{_names('group', absent)} "
                                              f"({', '.join(predicates)})")
         return tuple(views)
+
+    def place_derived(self, views: tuple[View, ...], groups: dict[str, tuple[str, ...]]
+                      ) -> tuple[View, ...]:
+        """``views`` with each derived predicate no group lists added from the first
+        view that holds every basic predicate it depends on (the last view holds all)."""
+        listed = {p for members in groups.values() for p in members}
+        derived = self.task.derived_predicates
+        placed = [set(view.predicates) for view in views]
+        for predicate, needs in sorted(derived_dependencies(self.task).items()):
+            if predicate in listed:
+                continue
+            first = next(i for i, view in enumerate(views) if needs - derived <= view.predicates)
+            for later in placed[first:]:
+                later.add(predicate)
+        return tuple(dataclasses.replace(view, predicates=frozenset(more))
+                     for view, more in zip(views, placed))
 
     def view(self, index: int, node: yaml.Node, groups: dict[str, tuple[str, ...]]) -> View:
         if not isinstance(node, yaml.SequenceNode):
