@@ -11,6 +11,8 @@ program for plain clingo.
 Modules:
 
 - ``compiler``: a task as facts plus generated schema rules (``compile_task``);
+- ``adl_rules``: the rules of conditional effects and axioms (the normal form's);
+- ``terms``: task names as ASP terms in the generated rules;
 - ``encodings``: where the shipped ``.lp`` files are, per mode;
 - ``session``: ``HorizonSession``: one Control, grounded and solved shot by shot;
 - ``grounding``: the ground task read back from ``base``; action order, landmark, mutex facts;

@@ -46,7 +46,7 @@ plain clingo.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from clingo import Function, Number, String, Symbol
@@ -54,8 +54,9 @@ from clingo import Function, Number, String, Symbol
 from vbp_asp.asp.adl_rules import axiom_rules, effect_rules, referenced_types
 from vbp_asp.asp.symbols import action_symbol, fluent_symbol
 from vbp_asp.asp.terms import (
-    arg, condition_body, either_type_name, fluent, may_unify, quote, term, type_atom, variable_names)
-from vbp_asp.task.model import Action, Atom, Literal, Nogoods, Pins, Task, is_variable
+    arg, condition_body, either_type_name, fluent, may_unify, quote, term, type_atom,
+    variable_names)
+from vbp_asp.task.model import Action, Literal, Nogoods, Pins, Task
 from vbp_asp.task.normal_form import normal_form
 
 

@@ -25,7 +25,7 @@ from vbp_asp.bench.stats import (
     seconds_text,
 )
 
-LAMA, LMCUT = "lama-first", "seq-opt-lmcut"
+LAMA, LMCUT, BLIND = "lama-first", "seq-opt-lmcut", "seq-opt-blind"
 UNSOLVABLE_SECONDS = 0.5
 _NONE = Cell("timeout", None, 0.0, None, 0, "", "", None)  # a run that never happened
 
@@ -60,16 +60,17 @@ def flags(records: Iterable[RunRecord], cells: dict[CellKey, Cell]) -> list[str]
 def _instance_flags(suite: str, inst: str, row: dict[str, Cell]) -> list[str]:
     found = []
     where = f"{suite} {inst}"
-    lmcut, opt_cell = row.get(LMCUT), row.get("O")
-    optimum = None
-    if lmcut is not None and lmcut.has_plan:
-        optimum = lmcut.cost
+    opt_cell = row.get("O")
+    optimal = next(((name, c) for name in (LMCUT, BLIND) if (c := row.get(name)) is not None
+                    and c.has_plan), None)
+    optimum = None if optimal is None else optimal[1].cost
     any_cell = next(iter(row.values()))
     reference = any_cell.reference_opt
-    if opt_cell is not None and opt_cell.has_plan:
-        if optimum is not None and opt_cell.cost != optimum:
+    # A plan O returns when time runs out may cost more; one it proves optimal may not.
+    if opt_cell is not None and opt_cell.status == "solved-optimally":
+        if optimal is not None and opt_cell.cost != optimum:
             found.append(f"O COST MISMATCH: {where}: vbp-asp O cost {number(opt_cell.cost or 0)}"
-                         f" but seq-opt-lmcut {number(optimum)}")
+                         f" but {optimal[0]} {number(optimum or 0)}")
         if reference is not None and opt_cell.cost != reference:
             found.append(f"O COST != REFERENCE: {where}: vbp-asp O cost "
                          f"{number(opt_cell.cost or 0)}, reference optimum {reference}")
@@ -127,13 +128,15 @@ def kitchen_targets(cells: dict[CellKey, Cell], configs: Sequence[str]) -> list[
 
 
 def optimal_cost_target(cells: dict[CellKey, Cell]) -> Target:
-    """Single-view ``O`` cost equals ``seq-opt-lmcut``'s wherever both found a plan."""
+    """Single-view ``O`` cost equals ``seq-opt-lmcut``'s wherever both found a plan
+    (``seq-opt-blind``'s where LM-cut has none: it refuses conditional effects)."""
     pairs, misses = 0, []
     for (suite, inst, config), cell in cells.items():
         if config != "O" or not cell.has_plan:
             continue
-        lmcut = cells.get((suite, inst, LMCUT))
-        if lmcut is None or not lmcut.has_plan:
+        lmcut = next((c for c in (cells.get((suite, inst, name)) for name in (LMCUT, BLIND))
+                      if c is not None and c.has_plan), None)
+        if lmcut is None:
             continue
         pairs += 1
         if lmcut.cost != cell.cost:

@@ -20,7 +20,7 @@ from pathlib import Path
 
 from vbp_asp.argtypes import positive_float, whole_number
 from vbp_asp.asp.encodings import encodings_dir
-from vbp_asp.bench.model import FD_CONFIGS, VARIANTS, VBP_CONFIGS, is_fd
+from vbp_asp.bench.model import FD_CONFIGS, FD_DEFAULT, VARIANTS, VBP_CONFIGS, is_fd
 from vbp_asp.bench.runners import fd_version, find_fd_driver
 from vbp_asp.bench.suites import IPC_SETS, check_file, default_catalog, default_ipc_dir
 from vbp_asp.errors import OptionError
@@ -89,8 +89,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--fd", dest="fd", action="store_true", default=True,
                    help="also run Fast Downward (default; skipped if not installed)")
     p.add_argument("--no-fd", dest="fd", action="store_false", help="vbp-asp only")
-    p.add_argument("--fd-configs", default=",".join(FD_CONFIGS),
-                   help=f"Fast Downward configurations (default {','.join(FD_CONFIGS)})")
+    p.add_argument("--fd-configs", default=",".join(FD_DEFAULT),
+                   help=f"Fast Downward configurations (default {','.join(FD_DEFAULT)}; "
+                        f"also seq-opt-blind, for conditional effects and axioms)")
     p.add_argument("--timeout", type=positive_float, default=20.0, help="seconds per run (default 20)")
     p.add_argument("--repeat", type=_count, default=1, help="repetitions (medians reported)")
     p.add_argument("--only", default="", help="comma-separated goal ids / IPC keys or domains")

@@ -18,7 +18,11 @@ import dataclasses
 import os
 from dataclasses import dataclass
 
-FD_CONFIGS = ("lama-first", "seq-opt-lmcut")
+FD_CONFIGS = ("lama-first", "seq-opt-lmcut", "seq-opt-blind")
+#: Those run unless ``--fd-configs`` says otherwise; ``seq-opt-blind``
+#: (``astar(blind())``) is the optimal configuration for conditional effects and
+#: axioms, which LM-cut refuses.
+FD_DEFAULT = ("lama-first", "seq-opt-lmcut")
 VBP_CONFIGS = ("S", "O", "SSS", "OOO", "OSO", "SSO")
 
 #: Statuses of a record. ``timeout``: no answer within the limit (``nan`` in the

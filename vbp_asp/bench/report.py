@@ -13,6 +13,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from vbp_asp.bench.checks import (
+    BLIND,
     LAMA,
     LMCUT,
     Target,
@@ -36,7 +37,8 @@ from vbp_asp.bench.stats import (
     time_text,
 )
 
-_FD_LABEL = {LAMA: "FD S (lama-first)", LMCUT: "FD O (seq-opt-lmcut)"}
+_FD_LABEL = {LAMA: "FD S (lama-first)", LMCUT: "FD O (seq-opt-lmcut)",
+             BLIND: "FD O (astar(blind()))"}
 
 
 def md_table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
@@ -83,7 +85,7 @@ def _rows(cells: Mapping[CellKey, Cell], suite: str) -> dict[str, dict[str, Cell
 
 def _columns(configs: Sequence[str], rows: Mapping[str, Mapping[str, Cell]]) -> list[str]:
     present = {c for row in rows.values() for c in row}
-    fd = [c for c in (LAMA, LMCUT) if c in present]
+    fd = [c for c in (LAMA, LMCUT, BLIND) if c in present]
     return fd + [c for c in configs if not is_fd(c) and c in present]
 
 
@@ -213,11 +215,17 @@ def ipc_md(cells: Mapping[CellKey, Cell], configs: Sequence[str]) -> str:
     body = []
     for inst, row in rows.items():
         ref = next(iter(row.values())).reference_opt
+        ref_text = "-" if ref is None else str(ref)
+        blind = row.get(BLIND)
+        if ref is None and blind is not None and blind.has_plan:
+            ref, ref_text = blind.cost, f"{cost_text(blind)} (blind)"
         opt = row.get("O")
         check = ""
         if opt is not None and opt.has_plan and ref is not None:
-            check = "ok" if opt.cost == ref else "**MISMATCH**"
-        body.append([inst, "-" if ref is None else ref,
+            proven = opt.status == "solved-optimally"
+            check = ("ok" if proven else "equal, not proven") if opt.cost == ref else (
+                "**MISMATCH**" if proven else "not proven")
+        body.append([inst, ref_text,
                      *[cost_time_text(row.get(c)) for c in columns],
                      check])
     summary = []

@@ -46,6 +46,7 @@ GRACE_SECONDS = 1.0
 FD_SEARCH = {
     "lama-first": ("--alias", "lama-first"),
     "seq-opt-lmcut": ("--search", "astar(lmcut())"),
+    "seq-opt-blind": ("--search", "astar(blind())"),
 }
 _FD_COST = re.compile(r"Plan cost: (\d+)")
 _FD_STATUS = {0: "solved", 10: "unsolvable", 11: "unsolvable", 12: "failed",

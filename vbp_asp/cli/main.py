@@ -93,7 +93,7 @@ def build_parser() -> argparse.ArgumentParser:
     cmd.add_argument("--views", default=None,
                      help="views file (YAML), or 'auto': views derived from the domain and "
                           "the goal (see 'vbp-asp views'; a file named auto: ./auto); "
-                          "none: one view")
+                          "without it: one view")
     _add_solver_options(cmd, "S")
     cmd.add_argument("--plan-file", default=None, help="also write the plan to this file")
     cmd.add_argument("--json", action="store_true", help="print the result as JSON")

@@ -8,7 +8,9 @@ Gives: a frozen :class:`vbp_asp.task.model.Task`, goal literals, plans as
 
 - ``lexer``: tokens with their positions; ``sexpr``: s-expressions over them.
 - ``symbols``: requirements, types, predicates, objects; ``formulas``: conditions
-  and effects in the supported fragment (anything else: unsupported, with a position).
+  (literals and ADL formula trees); ``adl``: effects (``forall``/``when``) and
+  ``:derived`` rules with their stratification (anything outside the fragment:
+  unsupported, with a position).
 - ``domain``, ``problem``, ``parser``: the two files to a Task.
 - ``loader``: files to a Task (``load_task``, the public entry), goals, goal replacement.
 - ``planfile``: plans as text, written and read.

@@ -42,6 +42,7 @@ from vbp_asp.pddl.formulas import (
 from vbp_asp.pddl.sexpr import Cursor, Node, SList, Source, Word, describe
 from vbp_asp.pddl.symbols import Requirements, Signature
 from vbp_asp.task.formula import And, Eq, Formula, Lit, literals, nnf
+from vbp_asp.task.graph import components
 from vbp_asp.task.model import (
     Atom,
     ConditionalEffect,
@@ -267,7 +268,8 @@ def check_stratified(rules: Sequence[DerivedPredicate]) -> None:
     for rule in rules:
         graph[rule.head.predicate].update(
             lit.atom.predicate for lit in literals(rule.body) if lit.atom.predicate in derived)
-    component = _components(graph)
+    component = {node: number for number, members in enumerate(components(graph, graph))
+                 for node in members}
     for rule in rules:
         p = rule.head.predicate
         for lit in literals(nnf(rule.body)):
@@ -276,43 +278,3 @@ def check_stratified(rules: Sequence[DerivedPredicate]) -> None:
                 raise PddlSemanticError(f"derived predicate '{p}' depends negatively on "
                                         f"'{q}', which depends on '{p}': the rules are not "
                                         "stratified", rule.pos)
-
-
-def _components(graph: Mapping[str, set[str]]) -> dict[str, int]:
-    """Tarjan's strongly connected components, iteratively: node -> component id."""
-    index: dict[str, int] = {}
-    low: dict[str, int] = {}
-    on_stack: set[str] = set()
-    stack: list[str] = []
-    component: dict[str, int] = {}
-    count = 0
-    for root in sorted(graph):
-        if root in index:
-            continue
-        work = [(root, iter(sorted(graph[root])))]
-        index[root] = low[root] = len(index)
-        stack.append(root)
-        on_stack.add(root)
-        while work:
-            node, children = work[-1]
-            child = next(children, None)
-            if child is None:
-                work.pop()
-                if work:
-                    low[work[-1][0]] = min(low[work[-1][0]], low[node])
-                if low[node] == index[node]:
-                    while True:
-                        member = stack.pop()
-                        on_stack.discard(member)
-                        component[member] = count
-                        if member == node:
-                            break
-                    count += 1
-            elif child not in index:
-                index[child] = low[child] = len(index)
-                stack.append(child)
-                on_stack.add(child)
-                work.append((child, iter(sorted(graph[child]))))
-            elif child in on_stack:
-                low[node] = min(low[node], index[child])
-    return component

@@ -16,7 +16,7 @@ from __future__ import annotations
 import textwrap
 from collections.abc import Collection, Iterable
 
-from vbp_asp.task.formula import And, Eq, Formula, Imply, Lit, Not, Or, to_pddl
+from vbp_asp.task.formula import Formula, terms, to_pddl
 from vbp_asp.task.model import ROOT_TYPE, Literal, Task, is_variable
 
 
@@ -33,36 +33,18 @@ def schema_constants(task: Task) -> frozenset[str]:
             if term.function is not None:
                 names.update(term.function.args)
         for formula in action.conditions:
-            names.update(_terms(formula))
+            names.update(terms(formula))
         for effect in action.effects:
             for atom in effect.atoms():
                 names.update(atom.args)
             for eq in effect.equalities:
                 names.update((eq.left, eq.right))
             for formula in effect.formulas:
-                names.update(_terms(formula))
+                names.update(terms(formula))
     for rule in task.derived:
         names.update(rule.head.args)
-        names.update(_terms(rule.body))
+        names.update(terms(rule.body))
     return frozenset(n for n in names if not is_variable(n))
-
-
-def _terms(formula: Formula) -> Iterable[str]:
-    """Every term of the atoms and equalities in ``formula``."""
-    if isinstance(formula, Lit):
-        yield from formula.literal.atom.args
-    elif isinstance(formula, Eq):
-        yield from (formula.equality.left, formula.equality.right)
-    elif isinstance(formula, (And, Or)):
-        for item in formula.items:
-            yield from _terms(item)
-    elif isinstance(formula, Not):
-        yield from _terms(formula.item)
-    elif isinstance(formula, Imply):
-        yield from _terms(formula.left)
-        yield from _terms(formula.right)
-    else:
-        yield from _terms(formula.body)
 
 
 def _type_suffix(types: tuple[str, ...]) -> str:

@@ -8,11 +8,15 @@ invariants and proofs that a goal is unsolvable; no clingo, no parser.
 
 Modules:
 
-- ``model``: the frozen task model and its semantics (``Action.bind`` -> ``Operator``);
+- ``atoms``: atoms, literals, equalities, typed names (re-exported by ``model``);
+- ``model``: the frozen task model and its STRIPS semantics (``Action.bind`` -> ``Operator``);
+- ``formula``: ADL formulas (``or``, ``forall``, ...): evaluation, negation normal form, FILTER's relaxation;
+- ``semantics``: the reference semantics of ADL and derived predicates (the validator's);
+- ``normal_form``: formulas as literals and axioms, what the ASP compiler reads;
 - ``validate``: the independent plan validator and simulator;
 - ``elimination``: greedy action elimination on valid plans;
-- ``reachability``: delete-relaxed reachable atoms and ground actions;
-- ``invariants``: synthesis and verification of mutex invariants;
+- ``reachability``: delete-relaxed reachable atoms and ground actions (STRIPS);
+- ``invariants``: synthesis and verification of mutex invariants (STRIPS);
 - ``proofs``: sound proofs that no plan reaches the goal;
 - ``ground``: the ground task as numbered fluents and candidate actions, what the searches read.
 """

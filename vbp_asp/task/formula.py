@@ -186,20 +186,64 @@ def simplify(formula: Formula) -> Formula:
     return formula
 
 
+def children(formula: Formula) -> tuple[Formula, ...]:
+    """The direct subformulas of ``formula`` (none for a literal or an equality)."""
+    if isinstance(formula, (And, Or)):
+        return formula.items
+    if isinstance(formula, Not):
+        return (formula.item,)
+    if isinstance(formula, Imply):
+        return (formula.left, formula.right)
+    if isinstance(formula, (Forall, Exists)):
+        return (formula.body,)
+    return ()
+
+
+def leaves(formula: Formula) -> Iterator[Lit | Eq]:
+    """Every literal and equality in ``formula``, left to right."""
+    todo = [formula]
+    while todo:
+        item = todo.pop()
+        if isinstance(item, (Lit, Eq)):
+            yield item
+        else:
+            todo.extend(reversed(children(item)))
+
+
 def literals(formula: Formula) -> Iterator[Literal]:
     """Every literal in ``formula`` (with the sign it is written with)."""
+    return (leaf.literal for leaf in leaves(formula) if isinstance(leaf, Lit))
+
+
+def terms(formula: Formula) -> Iterator[str]:
+    """Every term of the atoms and equalities in ``formula``."""
+    for leaf in leaves(formula):
+        if isinstance(leaf, Lit):
+            yield from leaf.literal.atom.args
+        else:
+            yield from (leaf.equality.left, leaf.equality.right)
+
+
+def substitute(formula: Formula, binding: Mapping[str, str]) -> Formula:
+    """``formula`` with its free variables replaced as ``binding`` says (by objects
+    or by other variables); variables a quantifier inside binds are left alone."""
+    if not binding:
+        return formula
     if isinstance(formula, Lit):
-        yield formula.literal
-    elif isinstance(formula, (And, Or)):
-        for item in formula.items:
-            yield from literals(item)
-    elif isinstance(formula, Not):
-        yield from literals(formula.item)
-    elif isinstance(formula, Imply):
-        yield from literals(formula.left)
-        yield from literals(formula.right)
-    elif isinstance(formula, (Forall, Exists)):
-        yield from literals(formula.body)
+        return Lit(formula.literal.substitute(binding))
+    if isinstance(formula, Eq):
+        eq = formula.equality
+        return Eq(Equality(binding.get(eq.left, eq.left), binding.get(eq.right, eq.right),
+                           eq.positive))
+    if isinstance(formula, (Forall, Exists)):
+        bound = {v.name for v in formula.variables}
+        inner = {k: v for k, v in binding.items() if k not in bound}
+        return type(formula)(formula.variables, substitute(formula.body, inner))
+    if isinstance(formula, Not):
+        return Not(substitute(formula.item, binding))
+    if isinstance(formula, Imply):
+        return Imply(substitute(formula.left, binding), substitute(formula.right, binding))
+    return type(formula)(tuple(substitute(f, binding) for f in formula.items))
 
 
 def predicates(formula: Formula) -> frozenset[str]:

@@ -36,8 +36,9 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 from vbp_asp.task.formula import (
-    And, Eq, Exists, Forall, Formula, Imply, Lit, Not, Or, free_variables, nnf, predicates,
-    simplify)
+    And, Eq, Exists, Forall, Formula, Lit, Or, free_variables, nnf, predicates, simplify,
+    substitute)
+from vbp_asp.task.graph import components
 from vbp_asp.task.model import (
     Atom, ConditionalEffect, Equality, Literal, Predicate, Task, TypedName, is_variable)
 
@@ -144,7 +145,7 @@ class _Builder:
             renaming[v.name] = name
             variables.append(TypedName(name, v.types))
         inner = {**scope, **{v.name: v.types for v in variables}}
-        formulas = tuple(_rename(f, renaming) for f in effect.formulas)
+        formulas = tuple(substitute(f, renaming) for f in effect.formulas)
         extra = self.literals(formulas, inner) if formulas else ()
         return ConditionalEffect(
             variables=tuple(variables),
@@ -197,7 +198,7 @@ class _Builder:
                 name = self._fresh_variable(v.name) if v.name in rule.scope else v.name
                 renaming[v.name] = name
                 rule.scope[name] = v.types
-            self._body(_rename(formula.body, renaming), rule)
+            self._body(substitute(formula.body, renaming), rule)
         elif isinstance(formula, Forall) and self.cycle.isdisjoint(predicates(formula)):
             rule.literals.append(self._not_exists(formula, rule.scope))
         elif isinstance(formula, Forall):
@@ -218,7 +219,7 @@ class _Builder:
             renaming[v.name] = name
             inner[name] = v.types
         bound = tuple(TypedName(renaming[v.name], v.types) for v in formula.variables)
-        for item in _conjuncts(simplify(_rename(formula.body, renaming))):
+        for item in _conjuncts(simplify(substitute(formula.body, renaming))):
             literal = item.literal if isinstance(item, Lit) else \
                 self.auxiliary_atom(item, inner)
             # Every bound variable stays: over an empty type the forall holds.
@@ -244,39 +245,11 @@ def _cycles(task: Task) -> dict[str, frozenset[str]]:
     edges: dict[str, set[str]] = {p: set() for p in derived}
     for rule in task.derived:
         edges[rule.head.predicate].update(predicates(rule.body) & derived)
-    reach: dict[str, set[str]] = {}
-    for start in derived:
-        seen, todo = set(), [start]
-        while todo:
-            for nxt in edges[todo.pop()]:
-                if nxt not in seen:
-                    seen.add(nxt)
-                    todo.append(nxt)
-        reach[start] = seen
-    return {p: frozenset(q for q in reach[p] if p in reach[q]) for p in derived}
+    return {p: frozenset(members) for members in components(derived, edges) for p in members}
 
 
 def _conjuncts(formula: Formula) -> tuple[Formula, ...]:
     return formula.items if isinstance(formula, And) else (formula,)
-
-
-def _rename(formula: Formula, renaming: Mapping[str, str]) -> Formula:
-    """``formula`` with free variables renamed (bound ones shadow the renaming)."""
-    if not renaming:
-        return formula
-    if isinstance(formula, Lit):
-        return Lit(formula.literal.substitute(renaming))
-    if isinstance(formula, Eq):
-        return Eq(_rename_eq(formula.equality, renaming))
-    if isinstance(formula, (Forall, Exists)):
-        inner = {k: v for k, v in renaming.items()
-                 if k not in {x.name for x in formula.variables}}
-        return type(formula)(formula.variables, _rename(formula.body, inner))
-    if isinstance(formula, Not):
-        return Not(_rename(formula.item, renaming))
-    if isinstance(formula, Imply):
-        return Imply(_rename(formula.left, renaming), _rename(formula.right, renaming))
-    return type(formula)(tuple(_rename(f, renaming) for f in formula.items))
 
 
 def _rename_eq(eq: Equality, renaming: Mapping[str, str]) -> Equality:

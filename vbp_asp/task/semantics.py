@@ -31,20 +31,15 @@ from collections.abc import Collection, Mapping
 from dataclasses import dataclass
 
 from vbp_asp.task.formula import (
-    And,
-    Eq,
     Formula,
-    Imply,
-    Lit,
-    Not,
     ObjectsOf,
-    Or,
     bindings,
     free_variables,
     holds,
     literals,
     nnf,
     predicates,
+    substitute,
     to_pddl,
     typed_variables,
 )
@@ -60,7 +55,6 @@ from vbp_asp.task.model import (
 __all__ = [
     "derived_closure",
     "effect_to_pddl",
-    "ground",
     "strata",
     "successor",
     "unmet_goal",
@@ -224,7 +218,7 @@ def unmet_precondition(task: Task, action: Action, args: tuple[str, ...],
         return f"negative precondition (not {atom}) is violated: {atom} is true"
     for formula in action.conditions:
         if not holds(formula, closed, operator.binding, sem.objects_of):
-            return f"precondition {to_pddl(ground(formula, operator.binding))} is false"
+            return f"precondition {to_pddl(substitute(formula, operator.binding))} is false"
     return None
 
 
@@ -309,28 +303,6 @@ def unmet_goal(task: Task, state: Collection[Atom]) -> str | None:
 
 
 # -- writing -------------------------------------------------------------------------------
-
-
-def ground(formula: Formula, binding: Mapping[str, str]) -> Formula:
-    """``formula`` with its free variables replaced by their values in ``binding``
-    (variables bound by a quantifier inside are left alone)."""
-    if not binding:
-        return formula
-    if isinstance(formula, Lit):
-        return Lit(formula.literal.substitute(binding))
-    if isinstance(formula, Eq):
-        eq = formula.equality
-        return Eq(Equality(binding.get(eq.left, eq.left), binding.get(eq.right, eq.right),
-                           eq.positive))
-    if isinstance(formula, (And, Or)):
-        return type(formula)(tuple(ground(f, binding) for f in formula.items))
-    if isinstance(formula, Not):
-        return Not(ground(formula.item, binding))
-    if isinstance(formula, Imply):
-        return Imply(ground(formula.left, binding), ground(formula.right, binding))
-    bound = {v.name for v in formula.variables}
-    inner = {k: v for k, v in binding.items() if k not in bound}
-    return type(formula)(formula.variables, ground(formula.body, inner))
 
 
 def effect_to_pddl(effect: ConditionalEffect) -> str:

@@ -54,6 +54,7 @@ from dataclasses import dataclass
 import yaml
 
 from vbp_asp.task.formula import predicates
+from vbp_asp.task.graph import components as strongly_connected
 from vbp_asp.task.model import Action, Task
 from vbp_asp.vbp.filter import derived_dependencies
 from vbp_asp.vbp.views import View, ViewSpec, load_views, single_view
@@ -169,7 +170,7 @@ def derive_hierarchy(task: Task, goal_directed: bool = True) -> Hierarchy:
              for a in task.actions for changes, reads, all_changes in _parts(a)]
     relevant = _relevant(parts, goal) if goal_directed else fluents
     edges = _constraints(parts, relevant)
-    components = _components(relevant, edges)
+    components = strongly_connected(relevant, edges)
     depth, witness = _depths(components, edges)
     layers = [[i for i in sorted(depth) if depth[i] == d] for d in sorted(set(depth.values()))]
     if goal_directed:
@@ -234,52 +235,6 @@ def _constraints(parts: Sequence[Part], relevant: frozenset[str]
                 if known is None or (not why.needs, why.schema) < (not known.needs, known.schema):
                     edges[earlier][later] = why
     return edges
-
-
-def _components(nodes: Iterable[str], edges: Mapping[str, Mapping[str, Witness]]
-                ) -> list[tuple[str, ...]]:
-    """Tarjan's strongly connected components, iteratively, in topological order
-    (a component before every component its edges lead to); deterministic."""
-    index: dict[str, int] = {}
-    low: dict[str, int] = {}
-    stack: list[str] = []
-    on_stack: set[str] = set()
-    found: list[tuple[str, ...]] = []
-    for root in sorted(nodes):
-        if root in index:
-            continue
-        work = [(root, iter(sorted(edges[root])))]
-        index[root] = low[root] = len(index)
-        stack.append(root)
-        on_stack.add(root)
-        while work:
-            node, successors = work[-1]
-            advanced = False
-            for succ in successors:
-                if succ not in index:
-                    index[succ] = low[succ] = len(index)
-                    stack.append(succ)
-                    on_stack.add(succ)
-                    work.append((succ, iter(sorted(edges[succ]))))
-                    advanced = True
-                    break
-                if succ in on_stack:
-                    low[node] = min(low[node], index[succ])
-            if advanced:
-                continue
-            work.pop()
-            if work:
-                low[work[-1][0]] = min(low[work[-1][0]], low[node])
-            if low[node] == index[node]:
-                component = []
-                while True:
-                    member = stack.pop()
-                    on_stack.discard(member)
-                    component.append(member)
-                    if member == node:
-                        break
-                found.append(tuple(sorted(component)))
-    return found[::-1]  # Tarjan emits sinks first
 
 
 def _depths(components: list[tuple[str, ...]], edges: Mapping[str, Mapping[str, Witness]]
@@ -371,10 +326,10 @@ def hierarchy_yaml(hierarchy: Hierarchy, source: str) -> str:
                                subsequent_indent="# ")
     lines.append("groups:")
     reasons = dict(_reasons(hierarchy))
-    for name, predicates in hierarchy.groups():
+    for name, members in hierarchy.groups():
         lines += textwrap.wrap(f"{name}: {reasons[name]}", WIDTH, initial_indent="  # ",
                                subsequent_indent="  #   ")
-        lines += _flow(f"  {name}: ", predicates)
+        lines += _flow(f"  {name}: ", members)
     lines.append("views:")
     for names in hierarchy.view_groups():
         lines += _flow("  - ", names)
