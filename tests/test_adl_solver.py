@@ -41,14 +41,18 @@ def test_the_random_tasks_vary() -> None:
     assert sum(1 for n in lengths if n >= 2) >= 10 and 0 in lengths
 
 
+@pytest.mark.parametrize("state_limit", [OPTIONS.state_limit, 0], ids=["default", "clingo"])
 @pytest.mark.parametrize("seed,best", CASES)
-def test_mode_o_finds_the_optimum_and_mode_s_a_valid_plan(seed: int, best: int) -> None:
+def test_mode_o_finds_the_optimum_and_mode_s_a_valid_plan(seed: int, best: int,
+                                                           state_limit: int) -> None:
+    """With the state-space search and with clingo alone (state limit 0)."""
+    options = SolverOptions(timeout=20, state_limit=state_limit)
     task = random_task(seed)
-    found = solve(task, "O", options=OPTIONS)
+    found = solve(task, "O", options=options)
     assert found.status is Status.SOLVED_OPTIMALLY, found.reason
     assert found.cost == best
     assert validate_plan(task, found.plan).valid
-    satisficing = solve(task, "S", options=OPTIONS)
+    satisficing = solve(task, "S", options=options)
     assert satisficing.status.has_plan, satisficing.reason
     report = validate_plan(task, satisficing.plan)
     assert report.valid, report.message
@@ -63,20 +67,22 @@ def test_a_view_is_a_relaxation(seed: int, best: int) -> None:
     for dropped in ("q", "flag", "r"):
         keep = frozenset(task.predicates) - {dropped}
         view = filter_task(task, keep).task
-        found = solve(view, "O", options=OPTIONS)
+        found = solve(view, "O", options=SolverOptions(timeout=20, state_limit=0))
         assert found.status is Status.SOLVED_OPTIMALLY, (dropped, found.reason)
         assert found.cost <= best
         assert validate_plan(view, found.plan).valid
 
 
-def test_unsolvable_random_tasks_get_no_plan() -> None:
-    """Where breadth-first search finds no plan, neither mode returns one."""
+def test_unsolvable_random_tasks_are_proven_unsolvable() -> None:
+    """Where breadth-first search finds no plan, both modes prove that none exists
+    (the exhaustive state-space search); clingo alone returns none either."""
     unsolvable = [seed for seed in range(60) if optimum(random_task(seed), 20) is None][:5]
     assert unsolvable
-    quick = SolverOptions(timeout=2, max_horizon=8)
+    alone = SolverOptions(timeout=2, max_horizon=8, state_limit=0)
     for seed in unsolvable:
         for mode in "SO":
-            assert not solve(random_task(seed), mode, options=quick).status.has_plan
+            assert solve(random_task(seed), mode, options=OPTIONS).status is Status.UNSOLVABLE
+            assert not solve(random_task(seed), mode, options=alone).status.has_plan
 
 
 def test_the_clingo_program_of_an_adl_view_runs_in_plain_clingo() -> None:
@@ -110,12 +116,15 @@ def _instances() -> list[tuple[str, str, str, int | None]]:
 
 
 #: Optimal costs of Fast Downward's astar(blind()) (it supports conditional effects
-#: and axioms; lmcut does not), where mode O proves its optimum within the time here.
+#: and axioms; lmcut does not), 300 s each; assembly's it did not settle.
 BLIND_OPTIMUM = {
     "adl-miconic-full/instance-1": 4, "adl-miconic-full/instance-2": 3,
     "adl-miconic-full/instance-3": 4, "adl-miconic-full/instance-4": 4,
+    "adl-openstacks/instance-1": 2, "adl-openstacks/instance-2": 2,
+    "adl-openstacks/instance-3": 2,
     "adl-schedule/instance-1": 2, "adl-schedule/instance-2": 2, "adl-schedule/instance-3": 2,
-    "derived-philosophers/instance-1": 18, "derived-psr-middle/instance-1": 4,
+    "derived-philosophers/instance-1": 18, "derived-philosophers/instance-2": 27,
+    "derived-philosophers/instance-3": 36, "derived-psr-middle/instance-1": 4,
     "derived-psr-middle/instance-2": 3, "derived-psr-middle/instance-3": 5,
 }
 

@@ -21,9 +21,9 @@ from vbp_asp.vbp.views import load_views
 TRAY = Path(__file__).resolve().parents[1] / "domains" / "tray"
 CATALOG = load_catalog(TRAY / "catalog.yaml")
 GOALS = [entry.id for entry in CATALOG.entries]
-#: Optima proven by single-view mode O (tea-for-two and breakfast take it longer
-#: than a test should wait; OOO proves them through the views).
-OPTIMA = {"served-cup": 12, "hot-cup": 19, "set-table": 15}
+#: The optima (single-view mode O proves them; clingo alone proves the first three).
+OPTIMA = {"served-cup": 12, "hot-cup": 19, "set-table": 15, "tea-for-two": 29, "breakfast": 28}
+CLINGO_ALONE = ("served-cup", "hot-cup", "set-table")
 
 
 def task_of(goal: str):
@@ -46,15 +46,24 @@ def test_single_view_mode_o_proves_the_optimum(goal: str) -> None:
     assert found.status is Status.SOLVED_OPTIMALLY and found.cost == OPTIMA[goal]
 
 
-def test_all_o_views_prove_what_one_o_view_does_not_in_time() -> None:
-    """tea-for-two: through the views every step count is proven at once per view,
-    29; single-view O has no proof within 5 s."""
-    task = task_of("tea-for-two")
+@pytest.mark.parametrize("goal", sorted(OPTIMA))
+def test_every_view_o_proves_the_tasks_optimum_through_the_views(goal: str) -> None:
+    task = task_of(goal)
     result = plan_task(task, CATALOG.views, PlanOptions(modes="OOO", timeout=30))
-    assert result.status is Status.SOLVED_OPTIMALLY and result.cost == 29
+    assert result.status is Status.SOLVED_OPTIMALLY and result.cost == OPTIMA[goal]
     assert validate_plan(task, result.plan).valid
-    assert solve(task, "O", options=SolverOptions(timeout=5)).status is not \
-        Status.SOLVED_OPTIMALLY
+
+
+@pytest.mark.parametrize("goal", CLINGO_ALONE)
+def test_clingo_alone_proves_the_optimum(goal: str) -> None:
+    """Without the state-space search (state limit 0) the conditional effects and
+    the derived predicate are clingo's: the same optimum."""
+    task = task_of(goal)
+    alone = SolverOptions(timeout=30, state_limit=0)
+    found = solve(task, "O", options=alone)
+    assert found.status is Status.SOLVED_OPTIMALLY and found.cost == OPTIMA[goal]
+    satisficing = solve(task, "S", options=alone)
+    assert satisficing.status.has_plan and validate_plan(task, satisficing.plan).valid
 
 
 def test_a_view_that_cuts_the_effect_condition_leaves_the_effect_free(tmp_path: Path) -> None:

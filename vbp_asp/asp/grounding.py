@@ -18,12 +18,14 @@ Both are added as facts through the backend before the first step is grounded.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Iterable, Sequence
+import dataclasses
 from dataclasses import dataclass
 
 import clingo
 from clingo import Function, Number, Symbol
 
+from vbp_asp.asp.adl_ground import AdlGround, has_adl, read_adl
 from vbp_asp.asp.symbols import atom_of, fluent_symbol, ground_action
 from vbp_asp.search.lmcut import RelaxedAction, relaxed_levels
 from vbp_asp.task.ground import GroundTask
@@ -41,19 +43,6 @@ class Grounded:
     fluents: tuple[Symbol, ...]
     actions: tuple[Symbol, ...]
     adl: AdlGround | None = None
-
-
-@dataclass(frozen=True)
-class AdlGround:
-    """What exists_step_adl.lp's order needs beyond the STRIPS tables (indices of
-    ``Grounded.actions`` and ``.fluents``): ``touched[i]``, the fluents action i's
-    conditional effects mention; ``support[i]``, the changeable basic fluents the
-    derived atoms action i reads depend on (through the rules, transitively);
-    ``derived``, the derived atoms (never chained)."""
-
-    touched: tuple[frozenset[int], ...]
-    support: tuple[frozenset[int], ...]
-    derived: frozenset[int]
 
 
 def read_ground_task(atoms: clingo.SymbolicAtoms) -> Grounded:
@@ -81,7 +70,7 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> Grounded:
         act, value = sa.symbol.arguments
         if act in index:
             cost[index[act]] += value.number
-    adl = _read_adl(atoms, index, fid, tables) if _has_adl(atoms) else None
+    adl = read_adl(atoms, index, fid, tables) if has_adl(atoms) else None
     # Order the candidates by relaxed layer: causal chains then mostly run forward.
     adds = tables["add"] if adl is None else [
         [*add, *adl.touched[i]] for i, add in enumerate(tables["add"])]
@@ -99,61 +88,12 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> Grounded:
         actions=tuple(ground_action(act) for act in actions), pre=pick(tables["pre"]),
         npre=pick(tables["npre"]), add=pick(tables["add"]), delete=pick(tables["del"]),
         cost=tuple(cost[i] for i in order), init=tuple(init), goal=tuple(goal),
-        ngoal=tuple(ngoal), exact=adl is None)
+        ngoal=tuple(ngoal))
     if adl is not None:
-        adl = AdlGround(tuple(adl.touched[i] for i in order),
-                        tuple(adl.support[i] for i in order), adl.derived)
+        adl = adl.reordered(order)
+        task = dataclasses.replace(task, effects=adl.effects, axioms=adl.axioms,
+                                   derived=tuple(sorted(adl.derived)), exact=not adl.free)
     return Grounded(task, fluents, actions, adl)
-
-
-def _has_adl(atoms: clingo.SymbolicAtoms) -> bool:
-    return any(True for _ in atoms.by_signature("ceff", 2)) or \
-        any(True for _ in atoms.by_signature("dhead", 2))
-
-
-def _read_adl(atoms: clingo.SymbolicAtoms, index: dict[Symbol, int],
-              fid: Callable[[Symbol], int], tables: dict[str, list[list[int]]]) -> AdlGround:
-    """The conditional effects and derived atoms of the grounded ``base``."""
-    def pairs(name: str) -> Iterator[tuple[Symbol, Symbol]]:
-        for sa in atoms.by_signature(name, 2):
-            yield sa.symbol.arguments[0], sa.symbol.arguments[1]
-
-    dead = {sa.symbol.arguments[0] for sa in atoms.by_signature("ddead", 1)}
-    head = {x: fid(d) for x, d in pairs("dhead") if x not in dead}
-    body: dict[int, set[int]] = {d: set() for d in head.values()}
-    for name in ("dbody", "dnbody"):
-        for x, f in pairs(name):
-            if x in head:
-                body[head[x]].add(fid(f))
-    derived = frozenset(body)
-    effect_of = {e: a for a, e in pairs("ceff") if a in index}
-    touched: list[set[int]] = [set() for _ in index]
-    reads: list[set[int]] = [set() for _ in index]
-    for name in ("ccond", "cncond", "cadd", "cdel"):
-        for e, f in pairs(name):
-            if e in effect_of:
-                action = index[effect_of[e]]
-                touched[action].add(fid(f))
-                if name.endswith("cond"):
-                    reads[action].add(fid(f))
-    changed = {f for i, t in enumerate(touched) for f in
-               (*t, *tables["add"][i], *tables["del"][i])} - derived
-    closure: dict[int, frozenset[int]] = {}
-
-    def support(atom: int) -> frozenset[int]:
-        if atom not in closure:
-            seen, todo = {atom}, [atom]
-            while todo:
-                for f in body.get(todo.pop(), ()):
-                    if f not in seen:
-                        seen.add(f)
-                        todo.append(f)
-            closure[atom] = frozenset(seen & changed)
-        return closure[atom]
-
-    supports = tuple(frozenset().union(*(support(d) for d in derived.intersection(
-        {*reads[i], *tables["pre"][i], *tables["npre"][i]}))) for i in range(len(touched)))
-    return AdlGround(tuple(frozenset(t - derived) for t in touched), supports, derived)
 
 
 def order_facts(grounded: Grounded) -> list[Symbol]:

@@ -3,7 +3,8 @@
 A :class:`Target` is one set of files and the command it feeds: the kitchen
 domain and scene (``plan``), the same with the kitchen views file (``views``),
 the goal catalog with everything it names (``catalog``), the IPC instances
-small enough to plan in a fraction of a second (``plan``), and a known valid
+small enough to plan in a fraction of a second (``plan``), the ADL ones (the
+tray domain, some of ``benchmarks/extended``), and a known valid
 plan for some of them (``validate``). :func:`load_targets` finds those present
 in the source tree and in ``../shared/benchmarks``; the weights set how often
 :func:`vbp_asp.fuzz.cases.make_case` picks each.
@@ -24,6 +25,13 @@ IPC_INSTANCES = (
     ("miconic", 6, 1), ("visitall", 1, 2), ("visitall", 2, 1), ("logistics", 1, 1),
     ("logistics", 2, 1), ("rovers", 1, 1), ("rovers", 2, 1), ("elevators", 2, 0.5),
     ("childsnack", 1, 0.2),
+)
+
+#: ADL and derived-predicate instances of ``benchmarks/extended`` (a folder with
+#: ``domain-N.pddl`` files gives instance N its own domain).
+EXTENDED_INSTANCES = (
+    ("adl-miconic-full", 1, 1), ("adl-schedule", 1, 1), ("adl-assembly", 3, 0.5),
+    ("derived-psr-middle", 2, 0.5), ("derived-philosophers", 1, 0.5),
 )
 
 #: Valid plans of some inputs, mutated for ``vbp-asp validate`` cases.
@@ -74,6 +82,19 @@ def load_targets(root: Path = ROOT, benchmarks: Path = BENCHMARKS) -> list[Targe
         folder = benchmarks / domain
         if (folder / f"instance-{number}.pddl").is_file():
             pddl = (("domain.pddl", (folder / "domain.pddl").read_bytes()),
+                    ("problem.pddl", (folder / f"instance-{number}.pddl").read_bytes()))
+            targets.append(Target(f"{domain}/instance-{number}", "plan", pddl,
+                                  ("domain.pddl", "problem.pddl"), weight))
+    tray = root / "domains" / "tray"
+    if (tray / "domain.pddl").is_file():
+        pddl = (("domain.pddl", (tray / "domain.pddl").read_bytes()),
+                ("problem.pddl", (tray / "scene.pddl").read_bytes()))
+        targets.append(Target("tray", "plan", pddl, ("domain.pddl", "problem.pddl"), 2))
+    for domain, number, weight in EXTENDED_INSTANCES:
+        folder = benchmarks / "extended" / domain
+        own = folder / f"domain-{number}.pddl"
+        if (folder / f"instance-{number}.pddl").is_file():
+            pddl = (("domain.pddl", (own if own.is_file() else folder / "domain.pddl").read_bytes()),
                     ("problem.pddl", (folder / f"instance-{number}.pddl").read_bytes()))
             targets.append(Target(f"{domain}/instance-{number}", "plan", pddl,
                                   ("domain.pddl", "problem.pddl"), weight))

@@ -28,7 +28,8 @@ def optimal_actions(problem: SearchProblem, cost: int, max_states: int) -> set[i
     nothing is missed, and every edge reported is on a real plan of that cost.
     """
     goal, ngoal = problem.goal, problem.ngoal
-    successors = SuccessorIndex(problem.stepping())
+    candidates = SuccessorIndex(problem.stepping()).candidates if problem.adl is None else \
+        problem.adl.candidates(problem.actions)
     bound = problem.goal_bound()
 
     def priority(state: int, g: int, _label: int) -> tuple[int, int, int] | None:
@@ -36,7 +37,7 @@ def optimal_actions(problem: SearchProblem, cost: int, max_states: int) -> set[i
         return None if h is None or g + h > cost else (g, -g, state)
 
     region = best_first(problem.init, goal, ngoal, (0, 0, problem.init),
-                        successors.candidates, priority, exhaust=True,
+                        candidates, priority, exhaust=True,
                         max_nodes=max_states, eager_limit=True)
     if region.status is SearchStatus.LIMIT:
         return None
@@ -51,7 +52,7 @@ def optimal_actions(problem: SearchProblem, cost: int, max_states: int) -> set[i
         if goal & state == goal and not ngoal & state:
             to_goal[state] = 0
             continue
-        for index, (pre, npre, add, keep, action_cost) in successors.candidates(state):
+        for index, (pre, npre, add, keep, action_cost) in candidates(state):
             if state & pre == pre and not state & npre:
                 successor = (state & keep) | add
                 h = bound(successor) if successor in g else None

@@ -18,7 +18,9 @@ equal f, the deepest state first. Both bounds are admissible and states
 reached more cheaply are reopened, so the first goal state taken from the
 queue is reached at minimal cost, also with zero-cost actions; an empty queue
 proves that no reachable state satisfies the goal. Negative action costs are
-not searched. Strong stubborn sets (:class:`vbp_asp.search.pruning.StubbornSets`)
+not searched. With conditional effects and derived atoms the successors come
+from :mod:`vbp_asp.search.adl`, and neither landmarks nor stubborn sets are
+used (both read STRIPS actions). Strong stubborn sets (:class:`vbp_asp.search.pruning.StubbornSets`)
 prune the interleavings of independent actions without losing an optimal
 plan: kitchen 3+5's last view has 1 021 000 states without them, 1 047 with
 them.
@@ -58,8 +60,10 @@ def astar(problem: SearchProblem, max_states: int, deadline: float | None = None
         return (deadline is not None and time.monotonic() >= deadline) or should_stop()
 
     successors = SuccessorIndex(actions)
+    candidates = _candidates(problem, successors, prune) if problem.adl is None else \
+        problem.adl.candidates(problem.actions)  # no stubborn sets: they read STRIPS actions
     found = best_first(problem.init, problem.goal, problem.ngoal,
-                       priority(problem.init, 0, 0), _candidates(problem, successors, prune),
+                       priority(problem.init, 0, 0), candidates,
                        priority, marks=landmarks.hits, max_nodes=max_states, stop=stop,
                        check_every=_CHECK_EVERY)
     return SearchResult(found.status, found.cost, found.plan(), len(found.nodes),

@@ -36,7 +36,7 @@ def fewest_objects(ground: GroundTask, problem: SearchProblem, cost: int,
     """A plan (action indices) of cost ``cost`` (the minimum) that mentions fewer
     distinct objects than ``plan``, or None if there is none or the spaces are too
     large to tell."""
-    if not problem.searchable:
+    if not problem.searchable or problem.adl is not None:  # its object bits: STRIPS steps
         return None
     allowed = optimal_actions(problem, cost, MAX_NODES)
     if allowed is None:

@@ -64,7 +64,7 @@ def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
     MAX_EVALUATIONS states are evaluated; the clock is read every
     ``_CHECK_EVERY`` evaluations, which are what costs time here.
     """
-    if not problem.searchable or not allowed:
+    if not problem.searchable or problem.adl is not None or not allowed:  # FF reads STRIPS
         return None
     actions = []  # (index, (pre, npre, add, keep, cost)) as in SearchProblem.stepping
     for index in allowed:

@@ -16,6 +16,7 @@ from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, replace
 from enum import Enum
 
+from vbp_asp.search.adl import AdlDynamics
 from vbp_asp.task.ground import GroundTask
 
 
@@ -61,13 +62,17 @@ class SearchProblem:
     landmarks: tuple[tuple[tuple[int, ...], int], ...] = ()
     #: False where the ground task is not exact (``GroundTask.exact``): no search.
     exact: bool = True
+    #: Conditional effects and derived atoms (:mod:`vbp_asp.search.adl`); None: STRIPS.
+    adl: AdlDynamics | None = None
 
     @staticmethod
     def of(ground: GroundTask) -> SearchProblem:
         actions = tuple((_mask(p), _mask(q), _mask(a), _mask(d), c) for p, q, a, d, c in zip(
             ground.pre, ground.npre, ground.add, ground.delete, ground.cost))
-        return SearchProblem(actions, _mask(ground.init), _mask(ground.goal),
-                             _mask(ground.ngoal), exact=ground.exact)
+        adl = None if ground.strips else AdlDynamics(ground)
+        init = _mask(ground.init) if adl is None else adl.closure(_mask(ground.init))
+        return SearchProblem(actions, init, _mask(ground.goal), _mask(ground.ngoal),
+                             exact=ground.exact, adl=adl)
 
     def with_nogoods(self, nogoods: Sequence[Collection[int]], fluents: int) -> SearchProblem:
         """The same task in which every plan escapes each nogood (a set of action
@@ -114,9 +119,12 @@ class SearchProblem:
 
     def goal_count(self) -> tuple[int, int]:
         """(c_min, k) of :meth:`goal_bound`: the least action cost and the most
-        goal literals one action can make true."""
+        goal literals one action can make true (with conditional effects or
+        derived goal atoms: all of them)."""
         goal, ngoal = self.goal, self.ngoal
         c_min = min((action[4] for action in self.actions), default=0)
+        if self.adl is not None:
+            return c_min, max(1, goal.bit_count() + ngoal.bit_count())
         k = max(((add & goal).bit_count() + (delete & ngoal).bit_count()
                  for _, _, add, delete, _ in self.actions), default=0)
         return c_min, k

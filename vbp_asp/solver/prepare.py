@@ -115,7 +115,7 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
             return SolveOutcome(Status.UNSOLVABLE, stats=stats,
                                 reason=_unreachable_reason(unreachable[0]))
     bound = None
-    if mode == "O" and not ground.exact:  # LM-cut reads unconditional effects only
+    if mode == "O" and not ground.strips:  # LM-cut reads unconditional effects only
         bound = LmCut(0, ())
     elif mode == "O":
         bound = lmcut_of(ground)
@@ -131,9 +131,10 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
 
 
 #: What is off for a task outside STRIPS, and why (the command line says it once).
-ADL_NOTE = ("conditional effects or derived predicates: clingo plans alone; the "
-            "state-space searches, LM-cut, the invariants, landmarks and the zero-cost "
-            "relaxation read STRIPS actions only, so they are off")
+ADL_NOTE = ("conditional effects or derived predicates: LM-cut, the invariants, "
+            "landmarks, the zero-cost relaxation and the heuristic plan improvement read "
+            "STRIPS actions only, so they are off; clingo and the state-space search "
+            "(with the goal-count bound alone) plan")
 
 
 #: A small task's state space is searched up to this many states, fewer with many

@@ -36,6 +36,19 @@ class GroundTask:
     init: tuple[int, ...]
     goal: tuple[int, ...]
     ngoal: tuple[int, ...] = ()
-    #: False for a task with conditional effects or derived predicates: the tables
-    #: hold only its unconditional part, so no search or LM-cut may read them.
+    #: Conditional effects and derived atoms (empty for a STRIPS task): per action
+    #: its effects as (condition, negated condition, adds, deletes); the ground
+    #: rules as (head, body, negated body); the derived fluents.
+    effects: tuple[tuple[tuple[tuple[int, ...], tuple[int, ...], tuple[int, ...],
+                               tuple[int, ...]], ...], ...] = ()
+    axioms: tuple[tuple[int, tuple[int, ...], tuple[int, ...]], ...] = ()
+    derived: tuple[int, ...] = ()
+    #: False where a conditional effect may or may not take place (a view's free
+    #: effect, FILTER): no state-space search reads the task then.
     exact: bool = True
+
+    @property
+    def strips(self) -> bool:
+        """True without conditional effects and derived atoms (LM-cut, the
+        invariants and the heuristic searches read STRIPS tables only)."""
+        return not self.effects and not self.axioms
