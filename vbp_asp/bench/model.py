@@ -30,9 +30,11 @@ VBP_CONFIGS = ("S", "O", "SSS", "OOO", "OSO", "SSO")
 #: (VBP's MODIFY incompleteness, or Fast Downward's incomplete search, exit 12);
 #: ``capped``: vbp-asp stopped at its horizon cap without a plan, before the time
 #: limit (its exit status is ``timeout``; not a proof); ``invalid``: a plan that
-#: the independent validator rejects (a bug).
+#: the independent validator rejects (a bug); ``unsupported``: a Fast Downward
+#: configuration that refuses the task's features (exit 34: LM-cut and
+#: conditional effects or axioms), not a fault of the run.
 STATUSES = ("solved-optimally", "solved", "unsolvable", "failed", "capped", "timeout", "error",
-            "invalid")
+            "invalid", "unsupported")
 
 
 #: Variants of a vbp-asp configuration (``MODES/variant``) and their plan arguments,

@@ -70,7 +70,8 @@ def header_md(meta: Mapping[str, Any]) -> str:
         "`inf` = proven unsolvable; `fail` = no plan and no proof (VBP: a later view found "
         "no plan under MODIFY's restriction; FD: incomplete search ended); `cap` = vbp-asp "
         "reached its horizon cap (`--max-horizon`) without a plan, before the limit (not a "
-        "proof); `err` = error; times of runs without an answer are given in parentheses",
+        "proof); `err` = error; `unsup` = the configuration refuses the task's features "
+        "(Fast Downward's exit 34); times of runs without an answer are given in parentheses",
     ]
     return "\n".join(lines)
 

@@ -50,7 +50,7 @@ FD_SEARCH = {
 }
 _FD_COST = re.compile(r"Plan cost: (\d+)")
 _FD_STATUS = {0: "solved", 10: "unsolvable", 11: "unsolvable", 12: "failed",
-              22: "error", 23: "timeout", 24: "timeout"}
+              22: "error", 23: "timeout", 24: "timeout", 34: "unsupported"}
 
 #: Gives the full task of an instance (cached by the caller) for validation.
 TaskLoader = Callable[[Instance], Task]
@@ -144,7 +144,7 @@ def _run_fd(instance: Instance, config: str, settings: RunSettings,
             fields["note"] = f"validator: {message}"
         elif reported and int(reported[-1]) != cost:
             fields["note"] = f"FD reported cost {reported[-1]}, validator {cost}"
-    elif status == "error":
+    elif status in ("error", "unsupported"):
         fields["note"] = f"exit {proc.returncode}: {tail(proc.stderr or proc.stdout)}"
     fields["status"] = status
     return fields

@@ -107,13 +107,14 @@ def number(value: float) -> str:
 
 
 def cost_text(cell: Cell | None) -> str:
-    """The cost column of the paper's table: cost, ``nan``, ``inf``, ``fail``, ``err``."""
+    """The cost column of the paper's table: cost, ``nan``, ``inf``, ``fail``, ``err``
+    (``unsup``: the configuration refuses the task's features)."""
     if cell is None:
         return ""
     if cell.has_plan and cell.cost is not None:
         return number(cell.cost)
     return {"unsolvable": "inf", "timeout": "nan", "failed": "fail", "capped": "cap",
-            "invalid": "INVALID"}.get(cell.status, "err")
+            "invalid": "INVALID", "unsupported": "unsup"}.get(cell.status, "err")
 
 
 def time_text(cell: Cell | None, inproc: bool = False) -> str:

@@ -38,6 +38,7 @@ class AdlDynamics:
         self.effects = [tuple((_mask(c), _mask(n), _mask(a), _mask(d)) for c, n, a, d in effects)
                         for effects in ground.effects] or [() for _ in ground.actions]
         self.strata = _strata(ground.axioms, set(ground.derived))
+        self.rules = len(ground.axioms)
 
     def closure(self, state: int) -> int:
         """``state``'s basic fluents and the derived atoms they imply."""

@@ -107,6 +107,13 @@ class SearchProblem:
         return "consistent goal-count bound"
 
     @property
+    def per_state(self) -> int:
+        """What one expansion tests: every action, and with derived atoms every
+        ground rule of the fixpoint each successor needs (the unit of
+        :func:`budget`'s work)."""
+        return len(self.actions) + (0 if self.adl is None else self.adl.rules)
+
+    @property
     def searchable(self) -> bool:
         """A* needs an exact ground task (STRIPS) and non-negative costs."""
         return self.exact and all(action[4] >= 0 for action in self.actions)

@@ -39,7 +39,7 @@ class StateSpaceProver:
         self._background: BackgroundSearch | None = None
         if max_states <= 0 or not problem.searchable:
             return
-        here = min(max_states, budget(SYNC_STATES, SYNC_WORK, len(problem.actions)))
+        here = min(max_states, budget(SYNC_STATES, SYNC_WORK, problem.per_state))
         first = astar(problem, here, deadline)
         if first.status in (SearchStatus.OPTIMAL, SearchStatus.UNSOLVABLE):
             self._result = first

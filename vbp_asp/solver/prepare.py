@@ -138,7 +138,7 @@ ADL_NOTE = ("conditional effects or derived predicates: LM-cut, the invariants, 
 
 
 #: A small task's state space is searched up to this many states, fewer with many
-#: candidate actions (at most SMALL_TASK_WORK / actions): a few hundredths of a
+#: candidate actions or ground rules (at most SMALL_TASK_WORK / ``per_state``): a few hundredths of a
 #: second. Mode S does so before any horizon (:func:`vbp_asp.solver.satisficing.
 #: settled_small`), and :func:`refuted_quickly` to show that a task has no plan.
 SMALL_TASK_STATES = 5_000
@@ -147,7 +147,7 @@ SMALL_TASK_WORK = 150_000
 
 def small_task_budget(problem: SearchProblem) -> int:
     """The state budget of a search on a small task (SMALL_TASK_STATES)."""
-    return budget(SMALL_TASK_STATES, SMALL_TASK_WORK, len(problem.actions))
+    return budget(SMALL_TASK_STATES, SMALL_TASK_WORK, problem.per_state)
 
 
 def refuted_quickly(task: Task, pins: Pins | None) -> bool:
