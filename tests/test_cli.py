@@ -171,6 +171,9 @@ def test_compile_runs_with_plain_clingo(lamp, tmp_path, capsys) -> None:
     assert main(["encodings", "--mode", "O"]) == 0
     files = capsys.readouterr().out.split()
     assert files and all(Path(f).is_file() for f in files)
+    assert main(["encodings", "--mode", "S", "--adl"]) == 0
+    adl = capsys.readouterr().out.split()
+    assert any(f.endswith("exists_step_adl.lp") for f in adl) and all(Path(f).is_file() for f in adl)
     run = subprocess.run([sys.executable, "-m", "clingo", str(program), "--outf=2"],
                          capture_output=True, text=True, timeout=60)
     data = json.loads(run.stdout)

@@ -14,7 +14,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def test_every_mode_finds_its_encodings() -> None:
     for mode in ("S", "O"):
-        assert all(path.is_file() and path.parent == encodings_dir() for path in encoding_files(mode))
+        for strips in (True, False):  # the STRIPS and the ADL lists
+            assert all(path.is_file() and path.parent == encodings_dir()
+                       for path in encoding_files(mode, strips))
 
 
 def test_a_built_wheel_ships_and_finds_the_encodings(tmp_path: Path) -> None:

@@ -383,5 +383,5 @@ def run_encodings(args: argparse.Namespace) -> int:
     from vbp_asp.asp.encodings import encoding_files
 
     mode = expand_modes(args.mode, 1)
-    print(" ".join(str(p) for p in encoding_files(mode)))
+    print(" ".join(str(p) for p in encoding_files(mode, strips=not args.adl)))
     return exitcodes.SOLVED

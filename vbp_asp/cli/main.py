@@ -167,6 +167,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     cmd = sub.add_parser("encodings", parents=[common], help="print the encoding files (for plain clingo)")
     cmd.add_argument("--mode", default="O", help="O (sequential) or S (parallel)")
+    cmd.add_argument("--adl", action="store_true",
+                     help="those of a task with conditional effects or derived predicates")
 
     # Listed for --help only: _main hands "bench ARGS" to the benchmark's own parser.
     cmd = sub.add_parser("bench", parents=[common], help="benchmarks side by side with Fast Downward")
