@@ -33,10 +33,10 @@ relpos(F) :- crelevant(E), cncond(E,F).  relneg(F) :- crelevant(E), cncond(E,F).
 relpos(F) :- relpos(D), dhead(X,D), dbody(X,F).   relneg(F) :- relpos(D), dhead(X,D), dnbody(X,F).
 relneg(F) :- relneg(D), dhead(X,D), dbody(X,F).   relpos(F) :- relneg(D), dhead(X,D), dnbody(X,F).
 
-holds(D,0) :- derived(D), dhead(X,D), not ddead(X),
+holds(D,0) :- dhead(X,D), not ddead(X),
               holds(F,0) : dbody(X,F); not holds(F,0) : dnbody(X,F).
 
 #program step(t).
 
-holds(D,t) :- derived(D), dhead(X,D), not ddead(X),
+holds(D,t) :- dhead(X,D), not ddead(X),
               holds(F,t) : dbody(X,F); not holds(F,t) : dnbody(X,F).

@@ -25,12 +25,14 @@
 
 { occurs(A,t) : candidate(A) }.
 
-% The value of fluent F where A runs in step t: true (at/3) or false (nat/3).
+% The value of condition F where A runs in step t: true (at/3) or false (nat/3); a
+% basic fluent is chained, a derived atom has its value at the start of the step.
 at(E,F,t)  :- occurs(A,t), ceff(A,E), ccond(E,F), chained(F), val(F,A,t).
-at(E,F,t)  :- occurs(A,t), ceff(A,E), ccond(E,F), not chained(F), holds(F,t-1).
+at(E,F,t)  :- occurs(A,t), ceff(A,E), ccond(E,F), derived(F), holds(F,t-1).
 nat(E,F,t) :- occurs(A,t), ceff(A,E), cncond(E,F), chained(F), not val(F,A,t).
-nat(E,F,t) :- occurs(A,t), ceff(A,E), cncond(E,F), not chained(F), not holds(F,t-1).
-fires(E,t) :- occurs(A,t), ceff(A,E), not cfree(E), at(E,F,t) : ccond(E,F); nat(E,F,t) : cncond(E,F).
+nat(E,F,t) :- occurs(A,t), ceff(A,E), cncond(E,F), derived(F), not holds(F,t-1).
+fires(E,t) :- occurs(A,t), ceff(A,E), not cfree(E),
+              at(E,F,t) : ccond(E,F); nat(E,F,t) : cncond(E,F).
 { fires(E,t) } :- occurs(A,t), ceff(A,E), cfree(E),
                   at(E,F,t) : ccond(E,F); nat(E,F,t) : cncond(E,F).
 
@@ -51,7 +53,6 @@ holds(F,t) :- holds(F,t-1), not chained(F), not derived(F).
 :- occurs(A,t), npre(A,F), chained(F), val(F,A,t).
 :- occurs(A,t), pre(A,F),  derived(F), not holds(F,t-1).
 :- occurs(A,t), npre(A,F), derived(F), holds(F,t-1).
-:- occurs(A,t), pre(A,F),  not chained(F), not derived(F), not holds(F,t-1).
 
 :- occurs(A,t), dsupp(A,F), val(F,A,t), not holds(F,t-1).
 :- occurs(A,t), dsupp(A,F), not val(F,A,t), holds(F,t-1).

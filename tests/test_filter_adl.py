@@ -30,8 +30,9 @@ from vbp_asp.task.model import (
     Task,
     TypedName,
 )
+from vbp_asp.task.graph import derived_dependencies
 from vbp_asp.vbp.derive import derive_hierarchy, hierarchy_yaml
-from vbp_asp.vbp.filter import derived_dependencies, filter_task
+from vbp_asp.vbp.filter import filter_task
 from vbp_asp.vbp.views import parse_views
 
 

@@ -18,8 +18,8 @@ Both are added as facts through the backend before the first step is grounded.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
 import dataclasses
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import clingo

@@ -20,8 +20,8 @@ queue is reached at minimal cost, also with zero-cost actions; an empty queue
 proves that no reachable state satisfies the goal. Negative action costs are
 not searched. With conditional effects and derived atoms the successors come
 from :mod:`vbp_asp.search.adl`, and neither landmarks nor stubborn sets are
-used (both read STRIPS actions). Strong stubborn sets (:class:`vbp_asp.search.pruning.StubbornSets`)
-prune the interleavings of independent actions without losing an optimal
+used (both read STRIPS actions). Strong stubborn sets
+(:class:`vbp_asp.search.pruning.StubbornSets`) prune the interleavings of independent actions without losing an optimal
 plan: kitchen 3+5's last view has 1 021 000 states without them, 1 047 with
 them.
 

@@ -115,7 +115,7 @@ class SearchProblem:
 
     @property
     def searchable(self) -> bool:
-        """A* needs an exact ground task (STRIPS) and non-negative costs."""
+        """A* needs an exact ground task (no free effect) and non-negative costs."""
         return self.exact and all(action[4] >= 0 for action in self.actions)
 
     def stepping(self) -> list[tuple[int, int, int, int, int]]:

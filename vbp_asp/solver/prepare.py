@@ -138,9 +138,10 @@ ADL_NOTE = ("conditional effects or derived predicates: LM-cut, the invariants, 
 
 
 #: A small task's state space is searched up to this many states, fewer with many
-#: candidate actions or ground rules (at most SMALL_TASK_WORK / ``per_state``): a few hundredths of a
-#: second. Mode S does so before any horizon (:func:`vbp_asp.solver.satisficing.
-#: settled_small`), and :func:`refuted_quickly` to show that a task has no plan.
+#: candidate actions or ground rules (at most SMALL_TASK_WORK / ``per_state``): a
+#: few hundredths of a second. Mode S does so before any horizon
+#: (:func:`vbp_asp.solver.satisficing.settled_small`), and :func:`refuted_quickly`
+#: to show that a task has no plan.
 SMALL_TASK_STATES = 5_000
 SMALL_TASK_WORK = 150_000
 

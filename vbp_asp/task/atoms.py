@@ -60,6 +60,11 @@ class Equality:
     right: str
     positive: bool = True
 
+    def substitute(self, binding: Mapping[str, str]) -> Equality:
+        """This equality with every variable in ``binding`` replaced by its value."""
+        return Equality(binding.get(self.left, self.left), binding.get(self.right, self.right),
+                        self.positive)
+
     def holds(self, binding: Mapping[str, str]) -> bool:
         """True if ``binding`` makes the two terms equal (positive) or distinct (negative)."""
         same = binding.get(self.left, self.left) == binding.get(self.right, self.right)

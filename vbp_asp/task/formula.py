@@ -232,9 +232,7 @@ def substitute(formula: Formula, binding: Mapping[str, str]) -> Formula:
     if isinstance(formula, Lit):
         return Lit(formula.literal.substitute(binding))
     if isinstance(formula, Eq):
-        eq = formula.equality
-        return Eq(Equality(binding.get(eq.left, eq.left), binding.get(eq.right, eq.right),
-                           eq.positive))
+        return Eq(formula.equality.substitute(binding))
     if isinstance(formula, (Forall, Exists)):
         bound = {v.name for v in formula.variables}
         inner = {k: v for k, v in binding.items() if k not in bound}

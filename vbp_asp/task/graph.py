@@ -1,13 +1,18 @@
-"""Strongly connected components of a directed graph over names (Tarjan).
+"""Graphs over names: strongly connected components (Tarjan), and what the rules
+of a derived predicate depend on.
 
-Used where a dependency graph must be cut into its cycles: the stratification
-of derived predicates (the parser, the normal form) and the constraint graph of
-the derived views.
+:func:`components` cuts a dependency graph into its cycles: the stratification
+of derived predicates (the parser) and the constraint graph of the derived
+views. :func:`derived_dependencies` is the one closure of "a rule mentions"
+that FILTER, the views, their derivation and the normal form read.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
+
+from vbp_asp.task.formula import predicates
+from vbp_asp.task.model import Task
 
 
 def components(nodes: Iterable[str], successors: Mapping[str, Iterable[str]]
@@ -54,3 +59,21 @@ def components(nodes: Iterable[str], successors: Mapping[str, Iterable[str]]
                             break
                     found.append(tuple(sorted(component)))
     return found[::-1]  # Tarjan emits sinks first
+
+
+def derived_dependencies(task: Task) -> dict[str, frozenset[str]]:
+    """Each derived predicate with every predicate its rules mention, transitively
+    through the rules of the derived ones among them (itself when recursive)."""
+    direct: dict[str, set[str]] = {p: set() for p in task.derived_predicates}
+    for rule in task.derived:
+        direct[rule.head.predicate] |= predicates(rule.body)
+    closure = {p: set(mentioned) for p, mentioned in direct.items()}
+    grown = True
+    while grown:
+        grown = False
+        for mentioned in closure.values():
+            more = set().union(*(closure[q] for q in mentioned if q in closure)) - mentioned
+            if more:
+                mentioned |= more
+                grown = True
+    return {p: frozenset(mentioned) for p, mentioned in closure.items()}

@@ -38,9 +38,9 @@ from dataclasses import dataclass, field
 from vbp_asp.task.formula import (
     And, Eq, Exists, Forall, Formula, Lit, Or, free_variables, nnf, predicates, simplify,
     substitute)
-from vbp_asp.task.graph import components
+from vbp_asp.task.graph import derived_dependencies
 from vbp_asp.task.model import (
-    Atom, ConditionalEffect, Equality, Literal, Predicate, Task, TypedName, is_variable)
+    Atom, ConditionalEffect, Equality, Literal, Predicate, Task, TypedName)
 
 
 @dataclass(frozen=True)
@@ -150,7 +150,7 @@ class _Builder:
         return ConditionalEffect(
             variables=tuple(variables),
             literals=(*(lit.substitute(renaming) for lit in effect.literals), *extra),
-            equalities=tuple(_rename_eq(e, renaming) for e in effect.equalities),
+            equalities=tuple(e.substitute(renaming) for e in effect.equalities),
             add_effects=tuple(a.substitute(renaming) for a in effect.add_effects),
             del_effects=tuple(a.substitute(renaming) for a in effect.del_effects),
             free=effect.free)
@@ -241,18 +241,10 @@ class _Rule:
 def _cycles(task: Task) -> dict[str, frozenset[str]]:
     """Each derived predicate's strongly connected component in the graph of which
     derived predicate's rules mention which."""
-    derived = task.derived_predicates
-    edges: dict[str, set[str]] = {p: set() for p in derived}
-    for rule in task.derived:
-        edges[rule.head.predicate].update(predicates(rule.body) & derived)
-    return {p: frozenset(members) for members in components(derived, edges) for p in members}
+    needs = derived_dependencies(task)
+    return {p: frozenset({p, *(q for q in mentioned if q in needs and p in needs[q])})
+            for p, mentioned in needs.items()}
 
 
 def _conjuncts(formula: Formula) -> tuple[Formula, ...]:
     return formula.items if isinstance(formula, And) else (formula,)
-
-
-def _rename_eq(eq: Equality, renaming: Mapping[str, str]) -> Equality:
-    def term(t: str) -> str:
-        return renaming.get(t, t) if is_variable(t) else t
-    return Equality(term(eq.left), term(eq.right), eq.positive)

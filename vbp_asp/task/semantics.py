@@ -17,7 +17,8 @@ their types), so a bug in the compilation cannot hide itself here.
   its variables, is evaluated in the state *before* the step (with its derived
   closure); the deletes that fire and the unconditional ones are removed, then
   the adds are made (an atom both added and deleted holds). A ``free`` effect
-  (FILTER's relaxation) has no determined outcome: ValueError.
+  (FILTER's relaxation) has no determined outcome: :func:`successors` gives one
+  state per choice of the free effects that may fire, :func:`successor` refuses.
 - The goal (:func:`unmet_goal`): the goal literals, then ``goal_conditions``, on
   the derived closure of the final state.
 
@@ -57,6 +58,7 @@ __all__ = [
     "effect_to_pddl",
     "strata",
     "successor",
+    "successors",
     "unmet_goal",
     "unmet_precondition",
 ]

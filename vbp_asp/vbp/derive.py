@@ -54,9 +54,8 @@ from dataclasses import dataclass
 import yaml
 
 from vbp_asp.task.formula import predicates
-from vbp_asp.task.graph import components as strongly_connected
+from vbp_asp.task.graph import components as strongly_connected, derived_dependencies
 from vbp_asp.task.model import Action, Task
-from vbp_asp.vbp.filter import derived_dependencies
 from vbp_asp.vbp.views import View, ViewSpec, load_views, single_view
 
 #: The ``--views`` argument (and catalog ``views:`` value) that asks for derived views.

@@ -39,7 +39,7 @@ ADL and derived predicates (every rule a relaxation):
   variables stay;
 - a derived predicate is *visible* when it is kept and so is every predicate
   its rules mention, transitively through other derived predicates
-  (:func:`derived_dependencies`). Visible rules stay unchanged; an invisible
+  (:func:`vbp_asp.task.graph.derived_dependencies`). Visible rules stay unchanged; an invisible
   derived predicate loses its rules and its declaration, and its literals are
   those of a dropped predicate everywhere.
 
@@ -57,6 +57,7 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 
 from vbp_asp.task.formula import TRUE, Formula, free_variables, predicates, relax
+from vbp_asp.task.graph import derived_dependencies
 from vbp_asp.task.model import (
     Action,
     Atom,
@@ -108,24 +109,6 @@ class FilterResult:
         bound = self.bound_parameters[step.name]
         return frozenset((p, o) for p, o in zip(self.kept_parameters[step.name], step.args)
                          if p in bound)
-
-
-def derived_dependencies(task: Task) -> dict[str, frozenset[str]]:
-    """Each derived predicate with every predicate its rules mention, transitively
-    through the rules of the derived ones among them (itself when recursive)."""
-    direct: dict[str, set[str]] = {p: set() for p in task.derived_predicates}
-    for rule in task.derived:
-        direct[rule.head.predicate] |= predicates(rule.body)
-    closure = {p: set(mentioned) for p, mentioned in direct.items()}
-    grown = True
-    while grown:
-        grown = False
-        for mentioned in closure.values():
-            more = set().union(*(closure[q] for q in mentioned if q in closure)) - mentioned
-            if more:
-                mentioned |= more
-                grown = True
-    return {p: frozenset(mentioned) for p, mentioned in closure.items()}
 
 
 def filter_task(task: Task, predicates: frozenset[str]) -> FilterResult:

@@ -21,7 +21,7 @@ lower-cased.
 A derived predicate (``:derived``, declared in ``:predicates`` like any
 other) may be listed in a group, or in none: then it is placed in the first
 view that keeps every basic predicate it depends on, transitively through
-other derived predicates (:func:`~vbp_asp.vbp.filter.derived_dependencies`),
+other derived predicates (:func:`~vbp_asp.task.graph.derived_dependencies`),
 and in every later view -- in ``View.predicates``; no group names it. (A
 listed one in a view that misses one of those is dropped there by FILTER.)
 A basic predicate in no group is an error. Without a views file a task
@@ -41,8 +41,8 @@ import yaml
 
 from vbp_asp.errors import SourcePos, VbpError, ViewsError
 from vbp_asp.files import read_text
+from vbp_asp.task.graph import derived_dependencies
 from vbp_asp.task.model import Task
-from vbp_asp.vbp.filter import derived_dependencies
 
 _TOP_KEYS = ("groups", "views")
 
