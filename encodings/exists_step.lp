@@ -12,16 +12,22 @@
 % the driver), so the encoding is linear.
 % Replaces transition.lp's holds/2 rules (load one of the two).
 % Reads:  candidate/1, pre/2, npre/2, add/2, del/2, cost/2, first(F,A), next(F,A,B),
-%         last(F,A) (A's position in F's chain), chained/1, holds/2.
+%         last(F,A) (A's position in F's chain), chained/1, holds/2, and the groups
+%         of interchangeable actions (merged/1, opre/2, alts/1, alt1/2, altn/2,
+%         altpre/3: vbp_asp/asp/groups.py).
 % Writes: occurs(A,t), val(F,A,t) (F holds just before A runs in step t), the
 %         external inactive(t) (the driver switches off steps beyond the horizon),
 %         holds(F,t), added/2, deleted/2, used/1.
 
 #defined first/2.  #defined next/3.  #defined last/2.  #defined chained/1.
+#defined merged/1.  #defined opre/2.  #defined alts/1.  #defined alt1/2.  #defined altn/2.
+#defined altpre/3.
+
+parallel.  % for groups_show.lp
 
 #program step(t).
 
-{ occurs(A,t) : candidate(A) }.
+{ occurs(A,t) : candidate(A), not merged(A) }.
 
 val(F,A,t) :- first(F,A), holds(F,t-1).
 val(F,B,t) :- next(F,A,B), occurs(A,t), add(A,F).
@@ -33,8 +39,13 @@ holds(F,t) :- last(F,A), val(F,A,t), not del(A,F).
 holds(F,t) :- last(F,A), val(F,A,t), del(A,F), not occurs(A,t).
 holds(F,t) :- holds(F,t-1), not chained(F).
 
-:- occurs(A,t), pre(A,F),  not val(F,A,t).
+:- occurs(A,t), pre(A,F),  not opre(A,F), not val(F,A,t).
 :- occurs(A,t), npre(A,F), val(F,A,t).
+
+% A group's representative A runs if the rest of some member's preconditions
+% holds where A runs: one fluent F (alt1) or several (altn: altok).
+altok(A,I,t) :- occurs(A,t), altn(A,I), val(F,A,t) : altpre(A,I,F).
+:- occurs(A,t), alts(A), not val(F,A,t) : alt1(A,F); not altok(A,I,t) : altn(A,I).
 
 added(F,t)   :- occurs(A,t), add(A,F).
 deleted(F,t) :- occurs(A,t), del(A,F).

@@ -3,7 +3,8 @@
 % Reads:  (facts and schema rules written by vbp_asp/compiler.py)
 %   init(F)    fluent atom F is true in the initial state
 %   poss(A)    action instance A is delete-relaxed reachable (one rule per schema)
-%   add(A,F)   A adds fluent F
+%   reach(F)   per add effect of a schema: reach(F) :- poss(A) (the compiler writes
+%              these from the schema, so add/2 need only hold the candidates')
 % Writes:
 %   reach(F)   F is true in some delete-relaxed reachable state; the schema rules
 %              for poss/1 read it, so the grounder computes the relaxed fixpoint
@@ -18,6 +19,5 @@
 #defined inactive/1.
 
 reach(F) :- init(F).
-reach(F) :- poss(A), add(A,F).
 
 holds(F,0) :- init(F).

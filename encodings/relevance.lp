@@ -6,14 +6,15 @@
 % negatively relevant fluent. Dropping every irrelevant action from a plan leaves
 % a plan (states only gain fluents outside the negatively relevant ones) of no
 % higher cost, so only relevant actions are candidates.
-% Reads:  poss/1, add/2, del/2, goal/1, ngoal/1, and pre/2, npre/2 (which the
-%         compiler derives for candidates only).
-% Writes: candidate(A) (the actions the step programs choose from),
-%         relpos(F), relneg(F).
+% The compiler writes the action rules per schema effect, from poss/1:
+%   candidate(A) :- poss(A), relpos(F).   (A adds F)
+%   candidate(A) :- poss(A), relneg(F).   (A effectively deletes F)
+% Reads:  goal/1, ngoal/1, and pre/2, npre/2 (which the compiler derives for
+%         candidates only, as add/2, del/2 and cost/2).
+% Writes: relpos(F), relneg(F); with the compiler's rules candidate(A) (the
+%         actions the step programs choose from).
 
 relpos(F) :- goal(F).
 relneg(F) :- ngoal(F).
-candidate(A) :- poss(A), add(A,F), relpos(F).
-candidate(A) :- poss(A), del(A,F), relneg(F).
 relpos(F) :- candidate(A), pre(A,F).
 relneg(F) :- candidate(A), npre(A,F).

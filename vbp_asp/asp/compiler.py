@@ -177,14 +177,23 @@ def _schema_rules(task: Task, action: Action, fluents: frozenset[str],
         if lit.atom.predicate in fluents:
             kind = "pre" if lit.positive else "npre"
             rules.append(f"{kind}({act},{fluent(lit.atom, variables)}) :- candidate({act}).")
+    # Reachability and relevance read the effects of every reachable instance
+    # straight from the schema; add/2 and del/2 (what the driver reads back and
+    # the steps use) only hold the candidates' (at three kitchen scenes 11 436 of
+    # 92 832 reachable instances).
+    candidate = f":- candidate({act})"
     for atom in action.add_effects:
-        rules.append(f"add({act},{fluent(atom, variables)}) {head_body}")
+        added = fluent(atom, variables)
+        rules.append(f"reach({added}) {head_body}")
+        rules.append(f"candidate({act}) :- poss({act}), relpos({added}).")
+        rules.append(f"add({act},{added}) {candidate}.")
     for atom in action.del_effects:
         deleted = fluent(atom, variables)
-        if any(may_unify(atom, added) for added in action.add_effects):
-            rules.append(f"del({act},{deleted}) :- poss({act}), not add({act},{deleted}).")
-        else:
-            rules.append(f"del({act},{deleted}) {head_body}")
+        # The effective delete: not where the same instance adds it (PDDL: add wins).
+        kept = "".join(f", {deleted} != {fluent(added, variables)}"
+                       for added in action.add_effects if may_unify(atom, added))
+        rules.append(f"candidate({act}) :- poss({act}), relneg({deleted}){kept}.")
+        rules.append(f"del({act},{deleted}) {candidate}{kept}.")
     rules.append(_cost_rule(task, action, act, variables))
     return rules
 

@@ -40,6 +40,10 @@ _ENCODINGS: Mapping[str, tuple[str, ...]] = {
     "Z": ("reachability.lp", "relevance.lp", "zero_relaxed.lp", "mutex.lp"),
 }
 
+#: The encodings that choose only the representative of a group of interchangeable
+#: actions (:mod:`vbp_asp.asp.groups`); a session loading one adds the groups' facts.
+CHOOSING_REPRESENTATIVES = frozenset({"exists_step.lp", "sequential.lp"})
+
 #: The same for a task with conditional effects or derived predicates. Left out, as
 #: they read the unconditional effects only: goal counting, landmarks, the ordering
 #: of independent actions, the mutexes (there are no verified invariants) and the

@@ -26,6 +26,7 @@ import clingo
 from clingo import Function, Number, Symbol
 
 from vbp_asp.asp.adl_ground import AdlGround, has_adl, read_adl
+from vbp_asp.asp.groups import ActionGroups, group_facts
 from vbp_asp.asp.symbols import atom_of, fluent_symbol, ground_action
 from vbp_asp.search.lmcut import RelaxedAction, relaxed_levels
 from vbp_asp.task.ground import GroundTask
@@ -43,6 +44,8 @@ class Grounded:
     fluents: tuple[Symbol, ...]
     actions: tuple[Symbol, ...]
     adl: AdlGround | None = None
+    #: The groups of interchangeable candidates (STRIPS only; :mod:`vbp_asp.asp.groups`).
+    groups: ActionGroups | None = None
 
 
 def read_ground_task(atoms: clingo.SymbolicAtoms) -> Grounded:
@@ -98,12 +101,18 @@ def read_ground_task(atoms: clingo.SymbolicAtoms) -> Grounded:
 
 def order_facts(grounded: Grounded) -> list[Symbol]:
     """``aid(A,I)`` (1-based position), the per-fluent chains first/next/last and
-    ``chained(F)`` for every fluent some candidate mentions or changes."""
-    task, actions, adl = grounded.task, grounded.actions, grounded.adl
+    ``chained(F)`` for every fluent some candidate that can be chosen mentions or
+    changes (a group's representative: the preconditions of all its members), and
+    the facts of the groups (:func:`vbp_asp.asp.groups.group_facts`)."""
+    task, actions, adl, groups = grounded.task, grounded.actions, grounded.adl, grounded.groups
     facts = [Function("aid", [act, Number(i)]) for i, act in enumerate(actions, start=1)]
     touching: dict[int, list[int]] = {}
     for i in range(len(actions)):
+        if groups is not None and groups.rep[i] != i:
+            continue  # only the representative is chosen
         mentioned = {*task.pre[i], *task.npre[i], *task.add[i], *task.delete[i]}
+        if groups is not None:
+            mentioned |= groups.mentioned(i, task)
         if adl is not None:
             mentioned = (mentioned | adl.touched[i] | adl.support[i]) - adl.derived
         for fluent in mentioned:
@@ -118,18 +127,23 @@ def order_facts(grounded: Grounded) -> list[Symbol]:
     if adl is not None:
         facts.extend(Function("dsupp", [actions[i], grounded.fluents[f]])
                      for i in range(len(actions)) for f in sorted(adl.support[i]))
+    if groups is not None:
+        facts.extend(group_facts(groups, task, actions, grounded.fluents))
     return facts
 
 
 def landmark_facts(grounded: Grounded, cuts: Iterable[Sequence[int]]) -> list[Symbol]:
     """``lmcut(I)`` and ``lm(I,A)`` per cut (indices into ``task.actions``),
-    ``lm_disjoint`` if no action is in two cuts."""
+    ``lm_disjoint`` if no action is in two cuts. A grouped action counts as its
+    group's representative, the one the encodings choose: any plan still hits
+    every cut then."""
+    rep = None if grounded.groups is None else grounded.groups.rep
     facts: list[Symbol] = []
     seen: set[int] = set()
     disjoint = True
     for number, cut in enumerate(cuts, start=1):
         facts.append(Function("lmcut", [Number(number)]))
-        for action in cut:
+        for action in sorted({a if rep is None else rep[a] for a in cut}):
             disjoint = disjoint and action not in seen
             seen.add(action)
             facts.append(Function("lm", [Number(number), grounded.actions[action]]))
@@ -161,3 +175,19 @@ def mutex_facts(task: Task, ground: GroundTask) -> list[Symbol]:
                     for adds, dels in zip(ground.add, ground.delete)):
                 facts.append(Function("mutex_exact", [Number(number)]))
     return facts
+
+
+class Mutexes:
+    """The ground mutex groups of a task's verified invariants as facts
+    (:func:`vbp_asp.asp.grounding.mutex_facts`), computed on first use and then
+    shared by every session of the task: a task the state-space search settles
+    at once never needs them, and their synthesis takes ~0.05 s per kitchen view."""
+
+    def __init__(self, task: Task, ground: GroundTask) -> None:
+        self._task, self._ground = task, ground
+        self._facts: list[clingo.Symbol] | None = None
+
+    def facts(self) -> list[clingo.Symbol]:
+        if self._facts is None:
+            self._facts = mutex_facts(self._task, self._ground)
+        return self._facts

@@ -11,9 +11,11 @@ incremental driver, finds the view's plan::
     vbp-asp compile domain.pddl problem.pddl -o view.lp
     python -m clingo view.lp            # every clingo option applies
 
-The answer shows ``occurs/2`` and, in mode ``S``, the ``aid/2`` of each action
-that occurs (the order that serialises a parallel step), so that ``vbp-asp
-decode`` turns it back into a plan (:mod:`vbp_asp.pddl.answer`).
+The answer shows ``occurs/2``, ``picked/3`` (the member of a group of
+interchangeable actions a chosen representative stands for,
+``groups_show.lp``) and, in mode ``S``, the ``aid/2`` of each action that
+occurs (the order that serialises a parallel step), so that ``vbp-asp decode``
+turns it back into a plan (:mod:`vbp_asp.pddl.answer`).
 
 The horizon is a ``#const`` (``-c horizon=N`` overrides it). In mode ``O`` a
 horizon of at least the one the driver's proof reached gives the driver's
@@ -25,10 +27,10 @@ from __future__ import annotations
 from clingo import Symbol
 
 from vbp_asp.asp.compiler import CompiledTask, compile_task
-from vbp_asp.asp.encodings import encoding_files
+from vbp_asp.asp.encodings import encoding_files, encoding_path
 from vbp_asp.asp.fixed_horizon import unroll_files
-from vbp_asp.asp.grounding import landmark_facts, order_facts
-from vbp_asp.asp.session import HorizonSession, Mutexes, SolveStats
+from vbp_asp.asp.grounding import Mutexes, landmark_facts, order_facts
+from vbp_asp.asp.session import HorizonSession, SolveStats
 from vbp_asp.search.lmcut import lmcut_of
 from vbp_asp.task.model import Nogoods, Pins, Task
 
@@ -50,7 +52,10 @@ def program_text(task: Task, pins: Pins | None, mode: str, horizon: int,
     lines += [f"{symbol}." for symbol in compiled.facts]
     lines += [f"{symbol}." for symbol in derived_facts(task, compiled, letter)]
     lines += ["", compiled.rules]
-    encodings = unroll_files(encoding_files(letter, compiled.strips))
+    files = encoding_files(letter, compiled.strips)
+    if compiled.strips:  # the member each chosen representative of a group stands for
+        files.append(encoding_path("groups_show.lp"))
+    encodings = unroll_files(files)
     encodings = encodings.replace("#const horizon=1.", f"#const horizon={horizon}.", 1)
     if letter == "S":  # the order inside a parallel step, for `vbp-asp decode`
         encodings += "\n#show aid(A,N) : occurs(A,_), aid(A,N).\n"

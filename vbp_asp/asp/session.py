@@ -11,11 +11,14 @@ can interrupt it; the best model seen so far survives an interruption.
 
 Small named methods add what the solver derives once ``base`` is grounded
 (mutex groups, landmarks, the ordering switches of ``sequential_order.lp``),
-so that nothing above ``asp/`` handles a clingo symbol.
+so that nothing above ``asp/`` handles a clingo symbol. A session of mode S
+or O groups interchangeable candidates (:mod:`vbp_asp.asp.groups`) and reads
+each model's representatives back as the members they stand for.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import time
 from collections.abc import Callable, Iterable, Sequence
@@ -27,18 +30,13 @@ import clingo
 from clingo import Function, Number
 
 from vbp_asp.asp.compiler import CompiledTask
-from vbp_asp.asp.encodings import encoding_path
-from vbp_asp.asp.grounding import (
-    Grounded,
-    landmark_facts,
-    mutex_facts,
-    order_facts,
-    read_ground_task,
-)
+from vbp_asp.asp.encodings import CHOOSING_REPRESENTATIVES, encoding_path
+from vbp_asp.asp.groups import action_groups, pick_members
+from vbp_asp.asp.grounding import Grounded, Mutexes, landmark_facts, order_facts, read_ground_task
 from vbp_asp.asp.symbols import action_symbol, fluent_symbol, ground_action
 from vbp_asp.errors import OptionError
 from vbp_asp.task.ground import GroundTask
-from vbp_asp.task.model import GroundAction, Literal, Task
+from vbp_asp.task.model import GroundAction, Literal
 
 log = logging.getLogger(__name__)
 
@@ -57,11 +55,14 @@ class ShotStatus(Enum):
 
 @dataclass(frozen=True)
 class Model:
-    """A plan read off one answer set; steps in order, actions of a step in aid order."""
+    """A plan read off one answer set; steps in order, actions of a step in aid order
+    (a group's member at its representative's place). ``union``: the actions
+    ``plan_union.lp`` shows (those that could stand in the plan), else empty."""
 
     plan: tuple[GroundAction, ...]
     steps: tuple[tuple[GroundAction, ...], ...]
     cost: int
+    union: frozenset[GroundAction] = frozenset()
 
 
 @dataclass(frozen=True)
@@ -100,6 +101,8 @@ class HorizonSession:
         self._actions: tuple[GroundAction, ...] = ()  # the candidates in aid order
         self._costs: tuple[int, ...] = ()
         self._aid: dict[clingo.Symbol, int] = {}  # candidate symbol -> its aid index
+        self._nogoods = compiled.nogoods
+        self._grouping = any(path.name in CHOOSING_REPRESENTATIVES for path in encodings)
         #: Asked while a shot runs; True interrupts it (mode O: another prover finished).
         self.stop_when: Callable[[], bool] | None = None
         for path in encodings:
@@ -143,10 +146,13 @@ class HorizonSession:
         self._ground([("base", []), ("check", [Number(0)])])
         self.grounded = 0
         self.select(0)
-        self.base = read_ground_task(self._ctl.symbolic_atoms)
-        task = self.base.task
+        base = read_ground_task(self._ctl.symbolic_atoms)
+        task = base.task
+        if base.adl is None and self._grouping:
+            base = dataclasses.replace(base, groups=action_groups(task, self._nogoods))
+        self.base = base
         self._actions, self._costs = task.actions, task.cost
-        self._aid = {act: i for i, act in enumerate(self.base.actions)}
+        self._aid = {act: i for i, act in enumerate(base.actions)}
         self.add_facts(order_facts(self.base))
         return task
 
@@ -303,7 +309,7 @@ class HorizonSession:
         self._ctl.add("base", [], encoding_path("plan_union.lp").read_text(encoding="utf-8"))
         self._ground([("union", [])])
         while shot.model is not None:
-            for action in set(shot.model.plan) - seen:
+            for action in shot.model.union - seen:
                 seen.add(action)
                 self._ctl.assign_external(Function("seen", [action_symbol(action)]), True)
             if left is not None and left <= 0:
@@ -360,31 +366,21 @@ class HorizonSession:
         The cost is summed from the ``cost/2`` facts, not taken from the model:
         with optimization switched off clingo reports none.
         """
-        by_step: dict[int, list[clingo.Symbol]] = {}
+        by_step: dict[int, list[int]] = {}
+        union: set[GroundAction] = set()
         for symbol in model.symbols(shown=True):
             if symbol.name == "occurs" and len(symbol.arguments) == 2:
                 act, t = symbol.arguments
-                by_step.setdefault(t.number, []).append(act)
-        steps = tuple(tuple(self._actions[i] for i in sorted(self._aid[a] for a in by_step[t]))
-                      for t in sorted(by_step))
-        cost = sum(self._costs[self._aid[a]] for acts in by_step.values() for a in acts)
-        return Model(tuple(a for step in steps for a in step), steps, cost)
-
-
-class Mutexes:
-    """The ground mutex groups of a task's verified invariants as facts
-    (:func:`vbp_asp.asp.grounding.mutex_facts`), computed on first use and then
-    shared by every session of the task: a task the state-space search settles
-    at once never needs them, and their synthesis takes ~0.05 s per kitchen view."""
-
-    def __init__(self, task: Task, ground: GroundTask) -> None:
-        self._task, self._ground = task, ground
-        self._facts: list[clingo.Symbol] | None = None
-
-    def facts(self) -> list[clingo.Symbol]:
-        if self._facts is None:
-            self._facts = mutex_facts(self._task, self._ground)
-        return self._facts
+                by_step.setdefault(t.number, []).append(self._aid[act])
+            elif symbol.name == "in_plan" and len(symbol.arguments) == 1:
+                union.add(self._actions[self._aid[symbol.arguments[0]]])
+        indices = [sorted(by_step[t]) for t in sorted(by_step)]
+        groups = self.base.groups if self.base is not None else None
+        if groups is not None and groups.members:
+            indices = pick_members(groups, self.base.task, indices)
+        steps = tuple(tuple(self._actions[i] for i in step) for step in indices)
+        cost = sum(self._costs[i] for step in indices for i in step)
+        return Model(tuple(a for step in steps for a in step), steps, cost, frozenset(union))
 
 
 def check_clingo_arguments(arguments: Sequence[str]) -> None:

@@ -4,7 +4,9 @@
 :func:`plan_of_answer` reads clingo's text output: the last model (clingo
 prints each better one; the last is the best), its ``occurs(act("name",
 "arg", ...), t)`` atoms ordered by step ``t`` and, inside a parallel step of
-mode S, by the ``aid(act(...), n)`` the program shows::
+mode S, by the ``aid(act(...), n)`` the program shows; where it shows
+``picked(act(...), act(...), t)``, the second action (a member of the first's
+group of interchangeable actions) takes the first's place at step ``t``::
 
     vbp-asp compile D P --mode S -o view.lp
     python -m clingo view.lp | vbp-asp decode D P - > view.plan
@@ -23,6 +25,12 @@ from vbp_asp.errors import InputFileError, SourcePos
 from vbp_asp.task.model import GroundAction, Task
 
 _ATOM = re.compile(r'(occurs|aid)\(act\(((?:"[^"]*",?)+)\),(-?\d+)\)')
+_PICKED = re.compile(r'picked\(act\(((?:"[^"]*",?)+)\),act\(((?:"[^"]*",?)+)\),(-?\d+)\)')
+
+
+def _action(arguments: str) -> GroundAction:
+    name, *args = re.findall(r'"([^"]*)"', arguments)
+    return GroundAction(name, tuple(args))
 
 
 def plan_of_answer(text: str, task: Task, path: str = "<answer>") -> tuple[GroundAction, ...]:
@@ -39,10 +47,12 @@ def plan_of_answer(text: str, task: Task, path: str = "<answer>") -> tuple[Groun
     number = answers[-1] + 2  # the model's line, 1-based
     occurs: list[tuple[int, GroundAction]] = []  # an action may occur at several steps
     order: dict[GroundAction, int] = {}
-    for match in _ATOM.finditer(lines[number - 1]):
+    model = lines[number - 1]
+    picked = {(_action(rep), int(t)): _action(member)
+              for rep, member, t in _PICKED.findall(model)}
+    for match in _ATOM.finditer(model):
         kind, arguments, value = match.groups()
-        name, *args = re.findall(r'"([^"]*)"', arguments)
-        action = GroundAction(name, tuple(args))
+        action = _action(arguments)
         if kind == "occurs":
             occurs.append((int(value), action))
         else:
@@ -51,7 +61,7 @@ def plan_of_answer(text: str, task: Task, path: str = "<answer>") -> tuple[Groun
         raise InputFileError("the model shows no occurs(act(...),T) atom: is this the output "
                             "of a program from 'vbp-asp compile'?", SourcePos(path, number, 1))
     occurs.sort(key=lambda o: (o[0], order.get(o[1], 0), str(o[1])))
-    plan = tuple(action for _, action in occurs)
+    plan = tuple(picked.get((action, t), action) for t, action in occurs)
     for action in plan:
         why = _unfit(task, action)
         if why:

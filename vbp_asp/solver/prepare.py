@@ -26,7 +26,8 @@ from dataclasses import dataclass
 
 from vbp_asp.asp.compiler import CompiledTask, compile_task
 from vbp_asp.asp.encodings import encoding_files
-from vbp_asp.asp.session import HorizonSession, Mutexes, SolveStats
+from vbp_asp.asp.grounding import Mutexes
+from vbp_asp.asp.session import HorizonSession, SolveStats
 from vbp_asp.search.lmcut import LmCut, lmcut_of
 from vbp_asp.search.astar import astar
 from vbp_asp.search.problem import SearchProblem, SearchStatus, budget
