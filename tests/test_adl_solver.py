@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from tests.adl_random import optimum, random_task
+from tests.solver_checks import check_both_modes
 from vbp_asp.asp.program_text import program_text
 from vbp_asp.pddl.loader import load_task
 from vbp_asp.solver.options import SolverOptions
@@ -46,17 +47,8 @@ def test_the_random_tasks_vary() -> None:
 def test_mode_o_finds_the_optimum_and_mode_s_a_valid_plan(seed: int, best: int,
                                                            state_limit: int) -> None:
     """With the state-space search and with clingo alone (state limit 0)."""
-    options = SolverOptions(timeout=20, state_limit=state_limit)
-    task = random_task(seed)
-    found = solve(task, "O", options=options)
-    assert found.status is Status.SOLVED_OPTIMALLY, found.reason
-    assert found.cost == best
-    assert validate_plan(task, found.plan).valid
-    satisficing = solve(task, "S", options=options)
-    assert satisficing.status.has_plan, satisficing.reason
-    report = validate_plan(task, satisficing.plan)
-    assert report.valid, report.message
-    assert satisficing.cost >= best
+    check_both_modes(random_task(seed), best, SolverOptions(timeout=20, state_limit=state_limit))
+
 
 
 @pytest.mark.parametrize("seed,best", CASES[:30])

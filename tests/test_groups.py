@@ -10,6 +10,7 @@ import sys
 import pytest
 
 from tests.strips_random import optimum, random_task
+from tests.solver_checks import check_both_modes
 from tests.test_plan_union import brute_union, session_of
 from vbp_asp.asp.groups import action_groups, pick_members
 from vbp_asp.asp.program_text import program_text
@@ -182,15 +183,7 @@ def test_the_random_tasks_have_groups() -> None:
 @pytest.mark.parametrize("seed", SEEDS)
 def test_mode_o_finds_the_optimum_and_mode_s_a_valid_plan(seed: int, state_limit: int) -> None:
     task, best = _case(seed)
-    options = SolverOptions(timeout=20, state_limit=state_limit)
-    found = solve(task, "O", options=options)
-    assert found.status is Status.SOLVED_OPTIMALLY, found.reason
-    assert found.cost == best
-    assert validate_plan(task, found.plan).valid
-    satisficing = solve(task, "S", options=options)
-    assert satisficing.status.has_plan, satisficing.reason
-    report = validate_plan(task, satisficing.plan)
-    assert report.valid, report.message
+    check_both_modes(task, best, SolverOptions(timeout=20, state_limit=state_limit))
 
 
 @pytest.mark.parametrize("seed", LONGER[:25])
