@@ -10,20 +10,24 @@ from __future__ import annotations
 import re
 import subprocess
 import sys
+from pathlib import Path
 
 import clingo
 import pytest
 from clingo import Function, Number, String
 
+from tests.task_builder import BENCHMARKS
 from vbp_asp.asp.compiler import CompiledTask, compile_task
 from vbp_asp.asp.encodings import encoding_files
 from vbp_asp.asp.grounding import landmark_facts, order_facts, read_ground_task
 from vbp_asp.asp.program_text import program_text
-from vbp_asp.asp.symbols import fluent_symbol
+from vbp_asp.asp.symbols import action_symbol, fluent_symbol
 from vbp_asp.search.lmcut import lmcut_of
-from vbp_asp.pddl.loader import parse_task
+from vbp_asp.pddl.loader import load_task, parse_task
 from vbp_asp.solver.solve import SolverOptions, solve
 from vbp_asp.task.model import Atom
+
+ROOT = Path(__file__).resolve().parents[1]
 
 BLOCKS = """
 (define (domain blocks) (:requirements :strips :typing :equality)
@@ -237,8 +241,9 @@ def test_every_encoding_opens_with_a_comment_naming_its_predicates() -> None:
 
 
 def test_the_facts_derived_after_grounding_give_the_action_order_and_landmarks() -> None:
-    ctl = ground_base(compile_task(blocks()))  # keep it alive while its atoms are read
-    grounded = read_ground_task(ctl.symbolic_atoms)
+    compiled = compile_task(blocks())
+    ctl = ground_base(compiled)  # keep it alive while its atoms are read
+    grounded = read_ground_task(ctl.symbolic_atoms, blocks())
     facts = {str(s) for s in order_facts(grounded)
              + landmark_facts(grounded, lmcut_of(grounded.task).cuts)}
     # Ordered by relaxed layer (pickups at 0, stacks at 1), then by symbol.
@@ -277,3 +282,42 @@ def test_aux_types_of_either_lists_cover_exactly_their_members() -> None:
     assert either == {"c", "r"}
     assert Function("fvalue", [fluent_symbol(Atom("len", ("x", "y"))), Number(5)]) in \
         compile_task(task).facts
+
+
+def _ground_tables_of_atoms(ctl) -> dict[str, set[tuple[str, str]]]:
+    """What the compiler's rules derive for the candidates, read from clingo."""
+    atoms = ctl.symbolic_atoms
+    candidates = {str(sa.symbol.arguments[0]) for sa in atoms.by_signature("candidate", 1)}
+    out: dict[str, set[tuple[str, str]]] = {}
+    for name in ("pre", "npre", "add", "del", "cost"):
+        out[name] = {(str(a), str(b)) for a, b in
+                     (sa.symbol.arguments for sa in atoms.by_signature(name, 2))
+                     if str(a) in candidates}
+    return out
+
+
+@pytest.mark.parametrize("domain,problem", [
+    ("domains/kitchen/domain.pddl", "domains/kitchen/scene.pddl"),
+    *[(f"{BENCHMARKS}/{d}/domain.pddl", f"{BENCHMARKS}/{d}/instance-{n}.pddl")
+      for d, n in (("blocksworld", 1), ("elevators", 2), ("rovers", 3), ("childsnack", 3),
+                   ("extended/tidybot", 1))],
+    (f"{BENCHMARKS}/extended/trucks/domain-2.pddl", f"{BENCHMARKS}/extended/trucks/instance-2.pddl"),
+    (f"{BENCHMARKS}/extended/airport/domain-2.pddl",
+     f"{BENCHMARKS}/extended/airport/instance-2.pddl")])
+def test_the_schemas_instantiated_in_python_match_the_compiled_rules(domain, problem) -> None:
+    """read_ground_task instantiates STRIPS schemas itself; the compiler's pre, npre,
+    add, del and cost rules derive exactly those atoms (effective deletes,
+    preconditions on fluents only, costs from the function values)."""
+    domain, problem = str(ROOT / domain), str(ROOT / problem)  # absolute paths stay
+    if not Path(domain).is_file():
+        pytest.skip("shared benchmarks absent")
+    task = load_task(domain, problem)
+    ctl = ground_base(compile_task(task))
+    ground = read_ground_task(ctl.symbolic_atoms, task).task
+    names = [str(fluent_symbol(f)) for f in ground.fluents]
+    acts = [str(action_symbol(a)) for a in ground.actions]
+    mine = {name: {(acts[i], names[f]) for i, row in enumerate(table) for f in row}
+            for name, table in (("pre", ground.pre), ("npre", ground.npre),
+                                ("add", ground.add), ("del", ground.delete))}
+    mine["cost"] = {(acts[i], str(c)) for i, c in enumerate(ground.cost)}
+    assert mine == _ground_tables_of_atoms(ctl)

@@ -75,6 +75,8 @@ class CompiledTask:
     #: False when the task has conditional effects or derived predicates (the
     #: rules of :mod:`vbp_asp.asp.adl_rules`; the ADL encodings are loaded).
     strips: bool = True
+    #: The task compiled (its schemas instantiate the candidates read back).
+    task: Task | None = None
 
 
 def compile_task(task: Task, pins: Pins | None = None, nogoods: Nogoods = ()) -> CompiledTask:
@@ -112,7 +114,7 @@ def compile_task(task: Task, pins: Pins | None = None, nogoods: Nogoods = ()) ->
         facts.extend(Function("nogood", [Number(number), action_symbol(step)])
                      for step in sorted(nogood))
     return CompiledTask(tuple(facts), "\n".join(rules) + "\n", tuple(false_goals),
-                        tuple(nogoods), strips=normal is None)
+                        tuple(nogoods), strips=normal is None, task=task)
 
 
 # -- facts ----------------------------------------------------------------------

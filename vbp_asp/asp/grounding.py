@@ -19,7 +19,7 @@ Both are added as facts through the backend before the first step is grounded.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 import clingo
@@ -31,7 +31,7 @@ from vbp_asp.asp.symbols import atom_of, fluent_symbol, ground_action
 from vbp_asp.search.lmcut import RelaxedAction, relaxed_levels
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.invariants import synthesize_invariants
-from vbp_asp.task.model import Task
+from vbp_asp.task.model import Action, Atom, GroundAction, Task
 
 
 @dataclass(frozen=True)
@@ -48,55 +48,142 @@ class Grounded:
     groups: ActionGroups | None = None
 
 
-def read_ground_task(atoms: clingo.SymbolicAtoms) -> Grounded:
-    """Collect the ground task from a Control whose ``base`` part is grounded."""
-    fluent_ids: dict[Symbol, int] = {}
+def read_ground_task(atoms: clingo.SymbolicAtoms, task: Task) -> Grounded:
+    """Collect the ground task from a Control whose ``base`` part (``task``
+    compiled) is grounded.
 
-    def fid(symbol: Symbol) -> int:
-        return fluent_ids.setdefault(symbol, len(fluent_ids))
+    The candidates, the initial state and the goal are read from clingo; a
+    STRIPS candidate's preconditions, effects and cost are its schema's,
+    instantiated here (:func:`instantiate`): the same atoms as the compiler's
+    ``pre``/``add``/``del``/``cost`` rules derive, at a third of the time of
+    reading those back (~70 µs a candidate, 10 000 in the kitchen scene grown
+    three times). Conditional effects and derived atoms are read back.
+    """
+    fluent_ids: dict[Atom, int] = {}
 
-    init = [fid(sa.symbol.arguments[0]) for sa in atoms.by_signature("init", 1)]
-    goal = [fid(sa.symbol.arguments[0]) for sa in atoms.by_signature("goal", 1)]
-    ngoal = [fid(sa.symbol.arguments[0]) for sa in atoms.by_signature("ngoal", 1)]
-    candidates = sorted(sa.symbol.arguments[0] for sa in atoms.by_signature("candidate", 1))
-    index = {act: i for i, act in enumerate(candidates)}
-    tables: dict[str, list[list[int]]] = {}
-    for name in ("pre", "npre", "add", "del"):
-        table: list[list[int]] = [[] for _ in candidates]
-        for sa in atoms.by_signature(name, 2):
-            act, fluent = sa.symbol.arguments
-            if act in index:
-                table[index[act]].append(fid(fluent))
-        tables[name] = table
-    cost = [0] * len(candidates)
-    for sa in atoms.by_signature("cost", 2):
-        act, value = sa.symbol.arguments
-        if act in index:
-            cost[index[act]] += value.number
-    adl = read_adl(atoms, index, fid, tables) if has_adl(atoms) else None
+    def fid(atom: Atom) -> int:
+        return fluent_ids.setdefault(atom, len(fluent_ids))
+
+    def read(name: str) -> list[int]:
+        return [fid(atom_of(sa.symbol.arguments[0])) for sa in atoms.by_signature(name, 1)]
+
+    init, goal, ngoal = read("init"), read("goal"), read("ngoal")
+    symbols = [sa.symbol.arguments[0] for sa in atoms.by_signature("candidate", 1)]
+    steps = [_action_of(symbol) for symbol in symbols]
+    # clingo's order of the act/N terms: by arity, then by name and arguments.
+    candidates = sorted(range(len(steps)),
+                        key=lambda i: (len(steps[i].args), steps[i].name, steps[i].args))
+    symbols = [symbols[i] for i in candidates]
+    steps = [steps[i] for i in candidates]
+    adl = None
+    if task.is_strips:
+        tables, cost = instantiate(task, steps, fid)
+    else:
+        index = {act: i for i, act in enumerate(symbols)}
+        tables, cost = _read_tables(atoms, index, fid)
+        if has_adl(atoms):
+            adl = read_adl(atoms, index, lambda symbol: fid(atom_of(symbol)), tables)
     # Order the candidates by relaxed layer: causal chains then mostly run forward.
     adds = tables["add"] if adl is None else [
         [*add, *adl.touched[i]] for i, add in enumerate(tables["add"])]
     relaxed = [RelaxedAction(tuple(p), tuple(a), 1) for p, a in zip(tables["pre"], adds)]
     levels = relaxed_levels(len(fluent_ids), init, relaxed)
-    order = sorted(range(len(candidates)), key=lambda i: (levels[i], candidates[i]))
+    order = sorted(range(len(steps)), key=levels.__getitem__)  # stable: ties by term order
 
     def pick(table: list[list[int]]) -> tuple[tuple[int, ...], ...]:
         return tuple(tuple(table[i]) for i in order)
 
     fluents = tuple(sorted(fluent_ids, key=fluent_ids.__getitem__))
-    actions = tuple(candidates[i] for i in order)
-    task = GroundTask(
-        fluents=tuple(atom_of(f) for f in fluents),
-        actions=tuple(ground_action(act) for act in actions), pre=pick(tables["pre"]),
+    ground = GroundTask(
+        fluents=fluents, actions=tuple(steps[i] for i in order), pre=pick(tables["pre"]),
         npre=pick(tables["npre"]), add=pick(tables["add"]), delete=pick(tables["del"]),
         cost=tuple(cost[i] for i in order), init=tuple(init), goal=tuple(goal),
         ngoal=tuple(ngoal))
     if adl is not None:
         adl = adl.reordered(order)
-        task = dataclasses.replace(task, effects=adl.effects, axioms=adl.axioms,
-                                   derived=tuple(sorted(adl.derived)), exact=not adl.free)
-    return Grounded(task, fluents, actions, adl)
+        ground = dataclasses.replace(ground, effects=adl.effects, axioms=adl.axioms,
+                                     derived=tuple(sorted(adl.derived)), exact=not adl.free)
+    return Grounded(ground, tuple(fluent_symbol(f) for f in fluents),
+                    tuple(symbols[i] for i in order), adl)
+
+
+def instantiate(task: Task, steps: Sequence[GroundAction], fid: Callable[[Atom], int]
+                ) -> tuple[dict[str, list[list[int]]], list[int]]:
+    """The ``pre``/``npre``/``add``/``del`` tables (fluent numbers by ``fid``) and
+    costs of STRIPS actions, as the compiler's rules define them: preconditions
+    on fluent predicates only, the effective deletes (not also added)."""
+    fluents = task.fluent_predicates
+    known: dict[tuple[str, ...], int] = {}  # (predicate, *args) -> number: no Atom per lookup
+    templates = {action.name: _templates(action, fluents) for action in task.actions}
+    schemas = {action.name: action for action in task.actions}
+    tables: dict[str, list[list[int]]] = {name: [] for name in ("pre", "npre", "add", "del")}
+    cost: list[int] = []
+    for step in steps:
+        values = step.args
+        rows: dict[str, list[int]] = {}
+        for name, atoms in templates[step.name]:
+            row: list[int] = []
+            for predicate, slots in atoms:
+                key = (predicate, *(values[i] if i >= 0 else c for i, c in slots))
+                number = known.get(key)
+                if number is None:
+                    number = known[key] = fid(Atom(predicate, key[1:]))
+                if number not in row:
+                    row.append(number)
+            rows[name] = row
+        added = rows["add"]
+        tables["pre"].append(rows["pre"])
+        tables["npre"].append(rows["npre"])
+        tables["add"].append(added)
+        tables["del"].append([f for f in rows["del"] if f not in added])
+        cost.append(task.ground_cost(schemas[step.name], values))
+    return tables, cost
+
+
+def _templates(action: Action, fluents: frozenset[str]
+               ) -> tuple[tuple[str, tuple[tuple[str, tuple[tuple[int, str], ...]], ...]], ...]:
+    """Per table the atoms of ``action`` as (predicate, slots): each argument a
+    parameter's position (and "") or -1 and a constant."""
+    position = {name: i for i, name in enumerate(action.parameter_names)}
+
+    def slots(atom: Atom) -> tuple[str, tuple[tuple[int, str], ...]]:
+        return atom.predicate, tuple((position[a], "") if a in position else (-1, a)
+                                     for a in atom.args)
+
+    fluent_pre = [lit for lit in action.preconditions if lit.atom.predicate in fluents]
+    return (("pre", tuple(slots(lit.atom) for lit in fluent_pre if lit.positive)),
+            ("npre", tuple(slots(lit.atom) for lit in fluent_pre if not lit.positive)),
+            ("add", tuple(slots(atom) for atom in action.add_effects)),
+            ("del", tuple(slots(atom) for atom in action.del_effects)))
+
+
+def _read_tables(atoms: clingo.SymbolicAtoms, index: dict[Symbol, int],
+                 fid: Callable[[Atom], int]) -> tuple[dict[str, list[list[int]]], list[int]]:
+    """The tables and costs of the candidates in ``index`` read back from clingo."""
+    tables: dict[str, list[list[int]]] = {}
+    for name in ("pre", "npre", "add", "del"):
+        table: list[list[int]] = [[] for _ in index]
+        for sa in atoms.by_signature(name, 2):
+            act, fluent = sa.symbol.arguments
+            if act in index:
+                table[index[act]].append(fid(atom_of(fluent)))
+        tables[name] = table
+    cost = [0] * len(index)
+    for sa in atoms.by_signature("cost", 2):
+        act, value = sa.symbol.arguments
+        if act in index:
+            cost[index[act]] += value.number
+    return tables, cost
+
+
+def _action_of(act: Symbol) -> GroundAction:
+    """``ground_action`` by one call into clingo: the term's text, split (a name
+    that clingo escapes goes the long way)."""
+    text = str(act)
+    if "\\" in text:
+        return ground_action(act)
+    name, *args = text[5:-2].split('","')
+    return GroundAction(name, tuple(args))
 
 
 def order_facts(grounded: Grounded) -> list[Symbol]:

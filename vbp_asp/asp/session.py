@@ -102,6 +102,7 @@ class HorizonSession:
         self._costs: tuple[int, ...] = ()
         self._aid: dict[clingo.Symbol, int] = {}  # candidate symbol -> its aid index
         self._nogoods = compiled.nogoods
+        self._task = compiled.task
         self._grouping = any(path.name in CHOOSING_REPRESENTATIVES for path in encodings)
         #: Asked while a shot runs; True interrupts it (mode O: another prover finished).
         self.stop_when: Callable[[], bool] | None = None
@@ -146,7 +147,8 @@ class HorizonSession:
         self._ground([("base", []), ("check", [Number(0)])])
         self.grounded = 0
         self.select(0)
-        base = read_ground_task(self._ctl.symbolic_atoms)
+        assert self._task is not None, "a compiled task knows its task"
+        base = read_ground_task(self._ctl.symbolic_atoms, self._task)
         task = base.task
         if base.adl is None and self._grouping:
             base = dataclasses.replace(base, groups=action_groups(task, self._nogoods))
