@@ -6,12 +6,14 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 from tests.strips_random import optimum, random_task
 from tests.solver_checks import check_both_modes
 from tests.test_plan_union import brute_union, session_of
+from vbp_asp.asp.compiler import compile_task
 from vbp_asp.asp.groups import action_groups, pick_members
 from vbp_asp.asp.program_text import program_text
 from vbp_asp.pddl.answer import plan_of_answer
@@ -20,6 +22,7 @@ from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import Status
 from vbp_asp.solver.solve import solve
 from vbp_asp.task.ground import GroundTask
+from vbp_asp.task.reachability import relaxed_reachable
 from vbp_asp.task.model import GroundAction
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.filter import filter_task
@@ -204,3 +207,28 @@ def test_a_view_without_the_witness_fluents_is_a_relaxation(seed: int) -> None:
         assert found.status is Status.SOLVED_OPTIMALLY, found.reason
         assert found.cost <= best
         assert validate_plan(view, found.plan).valid
+
+
+@pytest.mark.parametrize("name", ["lamps", "kitchen", *(f"random-{s}" for s in LONGER[:12])])
+def test_reachability_without_witnesses_keeps_every_instance(name: str) -> None:
+    """Schemas with witness parameters ground reachability without them
+    (asp/projection.py): the candidates and the irrelevant instances together are
+    still exactly the delete-relaxed reachable actions (reachability.py, which
+    shares nothing with the compiler)."""
+    if name == "lamps":
+        task = _lamps_task()
+    elif name == "kitchen":
+        kitchen = Path(__file__).resolve().parents[1] / "domains" / "kitchen"
+        task = load_task(str(kitchen / "domain.pddl"), str(kitchen / "scene.pddl"))
+    else:
+        task = random_task(int(name.split("-")[1]))
+    compiled = compile_task(task)
+    if name in ("lamps", "kitchen"):
+        assert "pposs(" in compiled.rules and compiled.irrelevant_rules
+    session, ground_task = session_of(task)
+    reachable = set(relaxed_reachable(task)[1])
+    candidates = set(ground_task.actions)
+    irrelevant = session.irrelevant_actions()
+    assert candidates <= reachable
+    assert not candidates & irrelevant
+    assert candidates | irrelevant == reachable

@@ -9,7 +9,7 @@
 
 from __future__ import annotations
 
-from vbp_asp.asp.session import check_clingo_arguments
+from vbp_asp.asp.arguments import check_clingo_arguments
 from vbp_asp.solver.options import DEFAULTS, SolverOptions
 from vbp_asp.solver.progress import EventCallback
 from vbp_asp.task.model import Task

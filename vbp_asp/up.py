@@ -78,7 +78,7 @@ from unified_planning.model import ProblemKind
 from unified_planning.plans import ActionInstance, SequentialPlan
 
 from vbp_asp.api import plan
-from vbp_asp.asp.session import check_clingo_arguments
+from vbp_asp.asp.arguments import check_clingo_arguments
 from vbp_asp.cli.report import view_progress
 from vbp_asp.errors import VbpError
 from vbp_asp.pddl.loader import parse_task

@@ -52,6 +52,7 @@ from dataclasses import dataclass
 from clingo import Function, Number, String, Symbol
 
 from vbp_asp.asp.adl_rules import axiom_rules, effect_rules, referenced_types
+from vbp_asp.asp.projection import projected_rules, projection
 from vbp_asp.asp.symbols import action_symbol, fluent_symbol
 from vbp_asp.asp.terms import (
     arg, condition_body, either_type_name, fluent, may_unify, quote, term, type_atom,
@@ -77,6 +78,9 @@ class CompiledTask:
     strips: bool = True
     #: The task compiled (its schemas instantiate the candidates read back).
     task: Task | None = None
+    #: The program part ``irrelevant``: the reachable instances of projected
+    #: schemas that are not candidates (:mod:`vbp_asp.asp.projection`).
+    irrelevant_rules: str = ""
 
 
 def compile_task(task: Task, pins: Pins | None = None, nogoods: Nogoods = ()) -> CompiledTask:
@@ -90,16 +94,17 @@ def compile_task(task: Task, pins: Pins | None = None, nogoods: Nogoods = ()) ->
     if normal is not None:
         fluents |= normal.derived_predicates
     rules: list[str] = []
+    irrelevant: list[str] = []
     either_lists: set[tuple[str, ...]] = set()
     for action in task.actions:
         groundings = pins.get(action.name)
         if normal is None or action.is_strips:
-            rules.extend(_schema_rules(task, action, fluents, groundings))
+            rules.extend(_schema_rules(task, action, fluents, groundings, irrelevant))
         else:
             extended = dataclasses.replace(
                 action, conditions=(),
                 preconditions=(*action.preconditions, *normal.preconditions.get(action.name, ())))
-            rules.extend(_schema_rules(task, extended, fluents, groundings))
+            rules.extend(_schema_rules(task, extended, fluents, groundings, irrelevant))
             if groundings is None or groundings:
                 rules.extend(effect_rules(extended, normal.effects.get(action.name, ()),
                                           fluents))
@@ -114,7 +119,8 @@ def compile_task(task: Task, pins: Pins | None = None, nogoods: Nogoods = ()) ->
         facts.extend(Function("nogood", [Number(number), action_symbol(step)])
                      for step in sorted(nogood))
     return CompiledTask(tuple(facts), "\n".join(rules) + "\n", tuple(false_goals),
-                        tuple(nogoods), strips=normal is None, task=task)
+                        tuple(nogoods), strips=normal is None, task=task,
+                        irrelevant_rules="\n".join(irrelevant) + "\n" if irrelevant else "")
 
 
 # -- facts ----------------------------------------------------------------------
@@ -150,8 +156,11 @@ def _facts(task: Task, fluents: frozenset[str],
 
 
 def _schema_rules(task: Task, action: Action, fluents: frozenset[str],
-                  groundings: frozenset[frozenset[tuple[str, str]]] | None) -> list[str]:
-    """All rules of one schema; ``groundings`` is its pin set (None: unrestricted)."""
+                  groundings: frozenset[frozenset[tuple[str, str]]] | None,
+                  irrelevant_rules: list[str]) -> list[str]:
+    """All rules of one schema; ``groundings`` is its pin set (None: unrestricted);
+    the rule of the ``irrelevant`` part of a projected schema goes to
+    ``irrelevant_rules`` (:mod:`vbp_asp.asp.projection`)."""
     names = action.parameter_names
     variables = variable_names(names)
     if groundings is not None:
@@ -164,14 +173,22 @@ def _schema_rules(task: Task, action: Action, fluents: frozenset[str],
         return []
     signature = " ".join(f"{p.name} - {' '.join(p.types)}" for p in action.parameters)
     rules = [f"% {action.name}({signature})"]
-    if groundings is None or frozenset() in groundings:
-        rules.append(_poss_rule(action, fluents, variables))
-    else:
-        for grounding in sorted(groundings, key=sorted):
-            bound = {**variables, **{p: quote(o) for p, o in grounding}}
-            rules.append(_poss_rule(action, fluents, bound))
     act = term("act", action.name, names, variables)
-    head_body = f":- poss({act})."
+    unrestricted = groundings is None or frozenset() in groundings
+    proj = projection(action, fluents) if unrestricted and task.is_strips else None
+    if proj is not None:  # reachability and relevance without the witnesses
+        projected, reached, relevant, irrelevant = projected_rules(action, proj, fluents,
+                                                                   variables)
+        rules.extend(projected)
+        irrelevant_rules.append(irrelevant)
+    else:
+        reached, relevant = f"poss({act})", f"candidate({act})"
+        if unrestricted:
+            rules.append(_poss_rule(action, fluents, variables))
+        else:
+            for grounding in sorted(groundings, key=sorted):
+                bound = {**variables, **{p: quote(o) for p, o in grounding}}
+                rules.append(_poss_rule(action, fluents, bound))
     # Preconditions and costs matter for candidates only (relevance reads the
     # preconditions of candidates, the step programs choose among candidates):
     # grounding them for the other reachable instances only costs reading time.
@@ -181,20 +198,19 @@ def _schema_rules(task: Task, action: Action, fluents: frozenset[str],
             rules.append(f"{kind}({act},{fluent(lit.atom, variables)}) :- candidate({act}).")
     # Reachability and relevance read the effects of every reachable instance
     # straight from the schema; add/2 and del/2 (what the driver reads back and
-    # the steps use) only hold the candidates' (at three kitchen scenes 11 436 of
-    # 92 832 reachable instances).
+    # the steps use) only hold the candidates'.
     candidate = f":- candidate({act})"
     for atom in action.add_effects:
         added = fluent(atom, variables)
-        rules.append(f"reach({added}) {head_body}")
-        rules.append(f"candidate({act}) :- poss({act}), relpos({added}).")
+        rules.append(f"reach({added}) :- {reached}.")
+        rules.append(f"{relevant} :- {reached}, relpos({added}).")
         rules.append(f"add({act},{added}) {candidate}.")
     for atom in action.del_effects:
         deleted = fluent(atom, variables)
         # The effective delete: not where the same instance adds it (PDDL: add wins).
         kept = "".join(f", {deleted} != {fluent(added, variables)}"
                        for added in action.add_effects if may_unify(atom, added))
-        rules.append(f"candidate({act}) :- poss({act}), relneg({deleted}){kept}.")
+        rules.append(f"{relevant} :- {reached}, relneg({deleted}){kept}.")
         rules.append(f"del({act},{deleted}) {candidate}{kept}.")
     rules.append(_cost_rule(task, action, act, variables))
     return rules

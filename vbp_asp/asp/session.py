@@ -34,7 +34,6 @@ from vbp_asp.asp.encodings import CHOOSING_REPRESENTATIVES, encoding_path
 from vbp_asp.asp.groups import action_groups, pick_members
 from vbp_asp.asp.grounding import Grounded, Mutexes, landmark_facts, order_facts, read_ground_task
 from vbp_asp.asp.symbols import action_symbol, fluent_symbol, ground_action
-from vbp_asp.errors import OptionError
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import GroundAction, Literal
 
@@ -103,6 +102,7 @@ class HorizonSession:
         self._aid: dict[clingo.Symbol, int] = {}  # candidate symbol -> its aid index
         self._nogoods = compiled.nogoods
         self._task = compiled.task
+        self._irrelevant_rules = compiled.irrelevant_rules  # grounded when first asked
         self._grouping = any(path.name in CHOOSING_REPRESENTATIVES for path in encodings)
         #: Asked while a shot runs; True interrupts it (mode O: another prover finished).
         self.stop_when: Callable[[], bool] | None = None
@@ -330,12 +330,17 @@ class HorizonSession:
 
     def irrelevant_actions(self) -> frozenset[GroundAction]:
         """The reachable actions that backward relevance dropped (``poss`` but not
-        ``candidate``): no plan needs them, but a plan may contain them."""
+        ``candidate``, and of projected schemas the ``irrelevant`` part, grounded
+        here): no plan needs them, but a plan may contain them."""
+        if self._irrelevant_rules:
+            self._ctl.add("irrelevant", [], self._irrelevant_rules)
+            self._ground([("irrelevant", [])])
+            self._irrelevant_rules = ""
         atoms = self._ctl.symbolic_atoms
         candidates = {sa.symbol.arguments[0] for sa in atoms.by_signature("candidate", 1)}
-        return frozenset(ground_action(sa.symbol.arguments[0])
-                         for sa in atoms.by_signature("poss", 1)
-                         if sa.symbol.arguments[0] not in candidates)
+        dropped = [sa.symbol.arguments[0] for sa in atoms.by_signature("poss", 1)]
+        dropped += [sa.symbol.arguments[0] for sa in atoms.by_signature("irrelevant", 1)]
+        return frozenset(ground_action(act) for act in dropped if act not in candidates)
 
     def plan_model(self, plan: Sequence[int]) -> Model:
         """The model of a plan found outside clingo (indices into the ground task's
@@ -383,20 +388,6 @@ class HorizonSession:
         steps = tuple(tuple(self._actions[i] for i in step) for step in indices)
         cost = sum(self._costs[i] for step in indices for i in step)
         return Model(tuple(a for step in steps for a in step), steps, cost, frozenset(union))
-
-
-def check_clingo_arguments(arguments: Sequence[str]) -> None:
-    """OptionError with clingo's own message if clingo refuses ``arguments`` (an
-    unknown option, or one of the clingo application's, such as ``--outf``, that
-    its Control does not take), so a bad ``--clingo`` is an input error."""
-    if not arguments:
-        return
-    try:
-        clingo.Control(list(arguments), logger=_log_clingo)
-    except RuntimeError as exc:
-        message = str(exc).removeprefix("In context '<libclingo>': ").strip()
-        raise OptionError(f"--clingo: clingo refuses {' '.join(arguments)!r}: {message}") \
-            from None
 
 
 def _log_clingo(code: clingo.MessageCode, message: str) -> None:

@@ -16,7 +16,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from vbp_asp.asp.session import check_clingo_arguments
+from vbp_asp.asp.arguments import check_clingo_arguments
 from vbp_asp.cli.deadline import hard_deadline, run_limit
 from vbp_asp.cli.explain import explanation_json
 from vbp_asp.cli.heartbeat import Heartbeat
