@@ -17,7 +17,8 @@
 %         altpre/3: vbp_asp/asp/groups.py).
 % Writes: occurs(A,t), val(F,A,t) (F holds just before A runs in step t), the
 %         external inactive(t) (the driver switches off steps beyond the horizon),
-%         holds(F,t), added/2, deleted/2, used/1.
+%         holds(F,t), added/2, deleted/2, used/1, altok(A,I,t) (member I of A's
+%         group can run), parallel.
 
 #defined first/2.  #defined next/3.  #defined last/2.  #defined chained/1.
 #defined merged/1.  #defined opre/2.  #defined alts/1.  #defined alt1/2.  #defined altn/2.

@@ -9,6 +9,8 @@
 % (vbp_asp/asp/session.py), without these rules, which are per member and step.
 % Reads:  member/3, altpre/3, occurs/2, and where A runs: val/3 in mode S (with
 %         exists_step.lp's fact parallel), holds/2 before the step in mode O.
+% Writes: fits(A,I,t) (member I can run), earlier(A,I,t) (one before I can),
+%         picked(A,B,t) (shown).
 
 #defined member/3.  #defined altpre/3.  #defined val/3.  #defined parallel/0.
 

@@ -13,6 +13,7 @@
 %   added(F,t)    some action occurring at step t adds F
 %   used(t)       some action occurs at step t (forbidden if the external
 %                 inactive(t) is true)
+%   altok(A,I,t)  member I of representative A's group can run at step t
 % Minimizes the summed cost of all occurring actions (zero-cost actions add nothing).
 
 % derived(F) (adl.lp): a derived atom is not inertial; the literal vanishes in grounding
