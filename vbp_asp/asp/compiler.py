@@ -71,13 +71,13 @@ class CompiledTask:
 
     facts: tuple[Symbol, ...]
     rules: str
+    #: The task compiled (its schemas instantiate the candidates read back).
+    task: Task
     false_static_goals: tuple[Literal, ...] = ()
     nogoods: Nogoods = ()
     #: False when the task has conditional effects or derived predicates (the
     #: rules of :mod:`vbp_asp.asp.adl_rules`; the ADL encodings are loaded).
     strips: bool = True
-    #: The task compiled (its schemas instantiate the candidates read back).
-    task: Task | None = None
     #: The program part ``irrelevant``: the reachable instances of projected
     #: schemas that are not candidates (:mod:`vbp_asp.asp.projection`).
     irrelevant_rules: str = ""
@@ -99,12 +99,14 @@ def compile_task(task: Task, pins: Pins | None = None, nogoods: Nogoods = ()) ->
     for action in task.actions:
         groundings = pins.get(action.name)
         if normal is None or action.is_strips:
-            rules.extend(_schema_rules(task, action, fluents, groundings, irrelevant))
+            rules.extend(_schema_rules(task, action, fluents, groundings, irrelevant,
+                                      project=normal is None))
         else:
             extended = dataclasses.replace(
                 action, conditions=(),
                 preconditions=(*action.preconditions, *normal.preconditions.get(action.name, ())))
-            rules.extend(_schema_rules(task, extended, fluents, groundings, irrelevant))
+            rules.extend(_schema_rules(task, extended, fluents, groundings, irrelevant,
+                                      project=False))
             if groundings is None or groundings:
                 rules.extend(effect_rules(extended, normal.effects.get(action.name, ()),
                                           fluents))
@@ -118,8 +120,8 @@ def compile_task(task: Task, pins: Pins | None = None, nogoods: Nogoods = ()) ->
         facts.append(Function("nogood_id", [Number(number)]))
         facts.extend(Function("nogood", [Number(number), action_symbol(step)])
                      for step in sorted(nogood))
-    return CompiledTask(tuple(facts), "\n".join(rules) + "\n", tuple(false_goals),
-                        tuple(nogoods), strips=normal is None, task=task,
+    return CompiledTask(tuple(facts), "\n".join(rules) + "\n", task, tuple(false_goals),
+                        tuple(nogoods), strips=normal is None,
                         irrelevant_rules="\n".join(irrelevant) + "\n" if irrelevant else "")
 
 
@@ -157,9 +159,10 @@ def _facts(task: Task, fluents: frozenset[str],
 
 def _schema_rules(task: Task, action: Action, fluents: frozenset[str],
                   groundings: frozenset[frozenset[tuple[str, str]]] | None,
-                  irrelevant_rules: list[str]) -> list[str]:
+                  irrelevant_rules: list[str], project: bool) -> list[str]:
     """All rules of one schema; ``groundings`` is its pin set (None: unrestricted);
-    the rule of the ``irrelevant`` part of a projected schema goes to
+    ``project``: reachability without witness parameters where it is unrestricted
+    (a STRIPS task), the rule of its ``irrelevant`` part going to
     ``irrelevant_rules`` (:mod:`vbp_asp.asp.projection`)."""
     names = action.parameter_names
     variables = variable_names(names)
@@ -175,7 +178,7 @@ def _schema_rules(task: Task, action: Action, fluents: frozenset[str],
     rules = [f"% {action.name}({signature})"]
     act = term("act", action.name, names, variables)
     unrestricted = groundings is None or frozenset() in groundings
-    proj = projection(action, fluents) if unrestricted and task.is_strips else None
+    proj = projection(action, fluents) if unrestricted and project else None
     if proj is not None:  # reachability and relevance without the witnesses
         projected, reached, relevant, irrelevant = projected_rules(action, proj, fluents,
                                                                    variables)

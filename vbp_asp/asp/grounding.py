@@ -56,8 +56,8 @@ def read_ground_task(atoms: clingo.SymbolicAtoms, task: Task) -> Grounded:
     STRIPS candidate's preconditions, effects and cost are its schema's,
     instantiated here (:func:`instantiate`): the same atoms as the compiler's
     ``pre``/``add``/``del``/``cost`` rules derive, at a third of the time of
-    reading those back (~70 µs a candidate, 10 000 in the kitchen scene grown
-    three times). Conditional effects and derived atoms are read back.
+    reading those back (94 010 candidates in 3.2 s). Conditional effects and
+    derived atoms are read back.
     """
     fluent_ids: dict[Atom, int] = {}
 
@@ -69,7 +69,7 @@ def read_ground_task(atoms: clingo.SymbolicAtoms, task: Task) -> Grounded:
 
     init, goal, ngoal = read("init"), read("goal"), read("ngoal")
     symbols = [sa.symbol.arguments[0] for sa in atoms.by_signature("candidate", 1)]
-    steps = [_action_of(symbol) for symbol in symbols]
+    steps = [ground_action(symbol) for symbol in symbols]
     # clingo's order of the act/N terms: by arity, then by name and arguments.
     candidates = sorted(range(len(steps)),
                         key=lambda i: (len(steps[i].args), steps[i].name, steps[i].args))
@@ -176,16 +176,6 @@ def _read_tables(atoms: clingo.SymbolicAtoms, index: dict[Symbol, int],
     return tables, cost
 
 
-def _action_of(act: Symbol) -> GroundAction:
-    """``ground_action`` by one call into clingo: the term's text, split (a name
-    that clingo escapes goes the long way)."""
-    text = str(act)
-    if "\\" in text:
-        return ground_action(act)
-    name, *args = text[5:-2].split('","')
-    return GroundAction(name, tuple(args))
-
-
 def order_facts(grounded: Grounded) -> list[Symbol]:
     """``aid(A,I)`` (1-based position), the per-fluent chains first/next/last and
     ``chained(F)`` for every fluent some candidate that can be chosen mentions or
@@ -266,7 +256,7 @@ def mutex_facts(task: Task, ground: GroundTask) -> list[Symbol]:
 
 class Mutexes:
     """The ground mutex groups of a task's verified invariants as facts
-    (:func:`vbp_asp.asp.grounding.mutex_facts`), computed on first use and then
+    (:func:`mutex_facts`), computed on first use and then
     shared by every session of the task: a task the state-space search settles
     at once never needs them, and their synthesis takes ~0.05 s per kitchen view."""
 

@@ -23,6 +23,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from vbp_asp.asp.terms import arg, condition_body, quote, term, type_atom
+from vbp_asp.task.graph import components
 from vbp_asp.task.model import Action, Equality, Literal, is_variable
 
 
@@ -58,30 +59,20 @@ def projection(action: Action, fluents: frozenset[str]) -> Projection | None:
     witnesses = [n for n in names if n not in used]
     if not witnesses:
         return None
-    parts: list[tuple[set[str], list[Literal], list[Equality]]] = []
+    # Witnesses are linked where they share a precondition or an equality.
+    linked: dict[str, set[str]] = {w: set() for w in witnesses}
     for item in (*action.preconditions, *action.equalities):
-        mentioned = set(_terms(item)) & set(witnesses)
-        if not mentioned:
-            continue
-        joined = [p for p in parts if p[0] & mentioned]
-        merged: tuple[set[str], list[Literal], list[Equality]] = (set(mentioned), [], [])
-        for part in joined:
-            parts.remove(part)
-            merged[0].update(part[0])
-            merged[1].extend(part[1])
-            merged[2].extend(part[2])
-        (merged[1] if isinstance(item, Literal) else merged[2]).append(item)
-        parts.append(merged)
-    loose = set(witnesses) - {w for part in parts for w in part[0]}
-    parts.extend(({w}, [], []) for w in sorted(loose, key=names.index))  # a type alone
+        shared = [t for t in _terms(item) if t in linked]
+        for w in shared:
+            linked[w].update(shared)
     groups = []
-    for params, literals, equalities in sorted(parts, key=lambda p: min(map(names.index, p[0]))):
+    for part in sorted(components(witnesses, linked), key=lambda c: min(map(names.index, c))):
+        literals = tuple(lit for lit in action.preconditions if set(_terms(lit)) & set(part))
+        equalities = tuple(eq for eq in action.equalities if set(_terms(eq)) & set(part))
         mentioned = {t for item in (*literals, *equalities) for t in _terms(item)}
-        groups.append(Witnesses(
-            tuple(n for n in names if n in params),
-            tuple(n for n in names if n in mentioned and n not in params),
-            tuple(sorted(literals, key=(*action.preconditions,).index)),
-            tuple(sorted(equalities, key=(*action.equalities,).index))))
+        groups.append(Witnesses(tuple(n for n in names if n in part),
+                                tuple(n for n in names if n in mentioned and n not in part),
+                                literals, equalities))
     grouped = {lit for g in groups for lit in g.literals}
     paired = {eq for g in groups for eq in g.equalities}
     return Projection(tuple(n for n in names if n not in witnesses),

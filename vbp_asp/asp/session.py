@@ -100,8 +100,7 @@ class HorizonSession:
         self._actions: tuple[GroundAction, ...] = ()  # the candidates in aid order
         self._costs: tuple[int, ...] = ()
         self._aid: dict[clingo.Symbol, int] = {}  # candidate symbol -> its aid index
-        self._nogoods = compiled.nogoods
-        self._task = compiled.task
+        self._compiled = compiled
         self._irrelevant_rules = compiled.irrelevant_rules  # grounded when first asked
         self._grouping = any(path.name in CHOOSING_REPRESENTATIVES for path in encodings)
         #: Asked while a shot runs; True interrupts it (mode O: another prover finished).
@@ -147,11 +146,10 @@ class HorizonSession:
         self._ground([("base", []), ("check", [Number(0)])])
         self.grounded = 0
         self.select(0)
-        assert self._task is not None, "a compiled task knows its task"
-        base = read_ground_task(self._ctl.symbolic_atoms, self._task)
+        base = read_ground_task(self._ctl.symbolic_atoms, self._compiled.task)
         task = base.task
         if base.adl is None and self._grouping:
-            base = dataclasses.replace(base, groups=action_groups(task, self._nogoods))
+            base = dataclasses.replace(base, groups=action_groups(task, self._compiled.nogoods))
         self.base = base
         self._actions, self._costs = task.actions, task.cost
         self._aid = {act: i for i, act in enumerate(base.actions)}

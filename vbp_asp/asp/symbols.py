@@ -30,6 +30,12 @@ def action_symbol(action: GroundAction) -> Symbol:
 
 
 def ground_action(act: Symbol) -> GroundAction:
-    """``act("a","x","y")`` -> ``(a x y)``."""
-    name, *args = (argument.string for argument in act.arguments)
+    """``act("a","x","y")`` -> ``(a x y)``: the term's text split, one call into
+    clingo instead of one per argument (a name clingo escapes goes argument by
+    argument)."""
+    text = str(act)
+    if "\\" in text:
+        name, *args = (argument.string for argument in act.arguments)
+    else:
+        name, *args = text[5:-2].split('","')
     return GroundAction(name, tuple(args))
