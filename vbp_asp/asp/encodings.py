@@ -44,6 +44,10 @@ _ENCODINGS: Mapping[str, tuple[str, ...]] = {
 #: actions (:mod:`vbp_asp.asp.groups`); a session loading one adds the groups' facts.
 CHOOSING_REPRESENTATIVES = frozenset({"exists_step.lp", "sequential.lp"})
 
+#: The encodings whose sessions may let clasp decide as a planner
+#: (:mod:`vbp_asp.asp.goal_directed`: it reads their occurs/2, holds/2, added/2).
+DECIDING_GOAL_DIRECTED = frozenset({"exists_step.lp", "exists_step_adl.lp"})
+
 #: The same for a task with conditional effects or derived predicates. Left out, as
 #: they read the unconditional effects only: goal counting, landmarks, the ordering
 #: of independent actions, the mutexes (there are no verified invariants) and the

@@ -30,7 +30,8 @@ import clingo
 from clingo import Function, Number
 
 from vbp_asp.asp.compiler import CompiledTask
-from vbp_asp.asp.encodings import CHOOSING_REPRESENTATIVES, encoding_path
+from vbp_asp.asp.encodings import CHOOSING_REPRESENTATIVES, DECIDING_GOAL_DIRECTED, encoding_path
+from vbp_asp.asp.goal_directed import GoalDirected
 from vbp_asp.asp.groups import action_groups, pick_members
 from vbp_asp.asp.grounding import Grounded, Mutexes, landmark_facts, order_facts, read_ground_task
 from vbp_asp.asp.symbols import action_symbol, fluent_symbol, ground_action
@@ -102,6 +103,8 @@ class HorizonSession:
         self._aid: dict[clingo.Symbol, int] = {}  # candidate symbol -> its aid index
         self._compiled = compiled
         self._irrelevant_rules = compiled.irrelevant_rules  # grounded when first asked
+        self._goal_directed: GoalDirected | None = None  # registered in ground_base
+        self._deciding = any(path.name in DECIDING_GOAL_DIRECTED for path in encodings)
         self._grouping = any(path.name in CHOOSING_REPRESENTATIVES for path in encodings)
         #: Asked while a shot runs; True interrupts it (mode O: another prover finished).
         self.stop_when: Callable[[], bool] | None = None
@@ -135,6 +138,12 @@ class HorizonSession:
         """``sequential_order.lp`` with one constraint per pair of actions (``order_pairs``)."""
         self.add_facts([Function("order_pairs")])
 
+    def decide_goal_directed(self, on: bool) -> None:
+        """From the next solve on, let clasp decide as a planner (``on``) or alone
+        (:mod:`vbp_asp.asp.goal_directed`; mode S sessions only)."""
+        if self._goal_directed is not None:
+            self._goal_directed.active = on
+
     def switch_ordering_on(self) -> None:
         """Break the ordering symmetry of independent neighbours (``order_on``)."""
         self._ctl.assign_external(Function("order_on"), True)
@@ -154,6 +163,9 @@ class HorizonSession:
         self._actions, self._costs = task.actions, task.cost
         self._aid = {act: i for i, act in enumerate(base.actions)}
         self.add_facts(order_facts(self.base))
+        if self._deciding:  # before the first solve, or clasp never asks it
+            self._goal_directed = GoalDirected(base)
+            self._ctl.register_propagator(self._goal_directed)  # type: ignore[arg-type]
         return task
 
     def unreachable_goals(self, goal: Sequence[Literal]) -> list[Literal]:
@@ -202,6 +214,8 @@ class HorizonSession:
             if t > 0:
                 self._ctl.assign_external(Function("inactive", [Number(t)]), t > horizon)
         self.horizon = horizon
+        if self._goal_directed is not None:
+            self._goal_directed.horizon, self._goal_directed.grounded = horizon, self.grounded
         if self._size_stats:
             self._stats.horizon = max(self._stats.horizon, horizon)
 
@@ -341,13 +355,10 @@ class HorizonSession:
         return frozenset(ground_action(act) for act in dropped if act not in candidates)
 
     def plan_model(self, plan: Sequence[int]) -> Model:
-        """The model of a plan found outside clingo (indices into the ground task's
-        candidate actions, one per step), without solving: the state-space
-        search's plans are sequences of this session's own candidate actions, and
-        the planner validates every plan on the task, so clingo need not confirm
-        it (that would ground the plan's horizon: 0.05-0.1 s per kitchen view).
-        The horizon it implies and the ground size of ``base`` are recorded as if
-        solved."""
+        """The model of a plan found outside clingo (indices into the candidates,
+        one per step), without solving: the planner validates every plan, so
+        clingo need not confirm it (grounding its horizon: 0.05-0.1 s a kitchen
+        view). Its horizon and the size of ``base`` are recorded as if solved."""
         if self._size_stats:
             self._stats.horizon = max(self._stats.horizon, len(plan))
             if not self._stats.ground_rules:

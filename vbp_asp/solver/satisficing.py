@@ -11,7 +11,8 @@ The encoding is relaxed exists-step (``exists_step.lp``): the actions of a step
 run in a fixed order and may use each other's effects, so plans need few steps.
 The driver grows the horizon until the first one with a plan (without
 optimization); when refuting a horizon takes more than a slice of conflicts,
-larger horizons are tried alongside (:func:`_first_plan`). It then shortens that plan
+larger horizons are tried alongside, and rounds alternate between clasp's
+own decisions and goal-directed ones (:func:`_first_plan`). It then shortens that plan
 by greedy action elimination (:mod:`vbp_asp.task.elimination`) and minimizes cost
 at that horizon under the bound ``cost < current``, then at the next horizons,
 for at most ``improve_conflicts`` conflicts, scaled down to the conflicts the
@@ -50,11 +51,12 @@ from vbp_asp.task.model import Nogoods, Task, escapes
 
 #: Conflicts per horizon in the first round (about 0.25 s of clasp on the
 #: kitchen's views); growth per round; share of the i-th open horizon
-#: (GAMMA**i); most horizons open at once.
+#: (GAMMA**i); most horizons open at once (5: IPC miconic-101 needs horizon 32,
+#: the fifth, where 3 leave it unsolved in 30 s).
 FIRST_SLICE = 2_500
 SLICE_GROWTH = 1.5
 GAMMA = 0.6
-MAX_OPEN = 3
+MAX_OPEN = 5
 #: Cost improvement stops after this many exhausted horizons without a cheaper plan.
 STALE_HORIZONS = 2
 #: Improvement conflicts: the most of IMPROVE_FACTOR x the conflicts to the first
@@ -126,6 +128,7 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
         return first
     # Quick tasks get a quick improvement: the budget scales with the first plan's work.
     h, model, spent = first
+    session.decide_goal_directed(False)  # improving: VSIDS (goal-directed: dearer plans)
     left = min(improve_conflicts, max(IMPROVE_MIN, int(IMPROVE_FACTOR * spent),
                                       IMPROVE_PER_STEP * len(model.plan)))
     session.select(h)
@@ -194,11 +197,21 @@ def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int,
     joins; each round gives the i-th open horizon ``slice * GAMMA**i`` conflicts
     and then grows the slice, as in Rintanen's algorithm B. Refuting h refutes
     every smaller horizon (horizon h holds every plan of at most h steps).
+
+    Each round that leaves a horizon open hands the decisions of the next
+    round to the other of clasp's heuristic (VSIDS) and the goal-directed
+    one (:mod:`vbp_asp.asp.goal_directed`), one Control with what both
+    learned. Neither is best alone: goal-directed decisions settle IPC
+    childsnack-12 in 1.6 s, where VSIDS finds no plan in 30 s, and lose
+    visitall-14 and freecell-4, which VSIDS solves. On the 97 STRIPS IPC
+    instances (30 s) VSIDS alone solves 90, taking turns 92. A task whose
+    first rounds settle it runs as before.
     """
     spent = 0
     refuted = session.horizon - 1
     open_ = [session.horizon]
     slice_ = FIRST_SLICE
+    goal_directed = False
     while True:
         for i, h in enumerate(open_):
             if h <= refuted:
@@ -224,6 +237,8 @@ def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int,
             if top < max_horizon and len(open_) < MAX_OPEN:
                 open_.append(min(max_horizon, top + max(1, (top + 1) // 2)))
             slice_ *= SLICE_GROWTH
+            goal_directed = not goal_directed
+            session.decide_goal_directed(goal_directed)
 
 
 def polished(task: Task, model: Model, nogoods: Nogoods = ()) -> Model:
