@@ -48,26 +48,17 @@ class GoalDirected:
     """
 
     def __init__(self, base: Grounded) -> None:
-        task, groups = base.task, base.groups
         self.horizon = 0
         self.active = False  # False: clasp decides alone
         self.grounded = 0  # the largest grounded horizon
         self._base = base
-        chosen = [i for i in range(len(task.actions)) if groups is None or groups.rep[i] == i]
-        #: Per fluent, the actions the encodings choose that add it, in aid order.
-        self._adders: list[list[int]] = [[] for _ in task.fluents]
-        #: Per action, the preconditions every member of its group has.
-        self._pre: list[tuple[int, ...]] = [()] * len(task.actions)
-        for i in chosen:
-            adds = set(task.add[i])
-            if task.effects:
-                adds.update(f for effect in task.effects[i] for f in effect[2])
-            for f in sorted(adds):
-                self._adders[f].append(i)
-            common = groups.common.get(i) if groups is not None else None
-            self._pre[i] = tuple(task.pre[i]) if common is None else tuple(sorted(common))
-        self._chosen = chosen
-        self._goals = tuple(reversed(task.goal))  # popped from the end: first goal first
+        #: The actions the encodings choose; per fluent, those of them that add it
+        #: (aid order); per action, the preconditions every member of its group
+        #: has. Built when first active (unpinned kitchen view 2 at k = 3: 94 010 candidates).
+        self._chosen: list[int] = []
+        self._adders: list[list[int]] = []
+        self._pre: list[tuple[int, ...]] = []
+        self._goals = tuple(reversed(base.task.goal))  # popped from the end: first goal first
         #: Per time point, the solver literals (0: no atom, false) of each action's
         #: occurs/2 and each fluent's holds/2 and added/2 (:meth:`init`).
         self._occurs: list[list[int]] = []
@@ -84,6 +75,8 @@ class GoalDirected:
         a worse choice, never a wrong answer: any free literal may be decided)."""
         if not self.active:
             return  # mapped when first needed: init is called before every solve
+        if not self._holds:
+            self._tables()
         atoms, solver = init.symbolic_atoms, init.solver_literal
         base = self._base
 
@@ -102,6 +95,21 @@ class GoalDirected:
             self._added.append(added)
             self._holds.append([literal(Function("holds", [f, number])) for f in base.fluents])
         self._walks.clear()  # the horizon may have changed
+
+    def _tables(self) -> None:
+        task, groups = self._base.task, self._base.groups
+        self._chosen = [i for i in range(len(task.actions))
+                        if groups is None or groups.rep[i] == i]
+        self._adders = [[] for _ in task.fluents]
+        self._pre = [()] * len(task.actions)
+        for i in self._chosen:
+            adds = set(task.add[i])
+            if task.effects:
+                adds.update(f for effect in task.effects[i] for f in effect[2])
+            for f in sorted(adds):
+                self._adders[f].append(i)
+            common = groups.common.get(i) if groups is not None else None
+            self._pre[i] = tuple(task.pre[i]) if common is None else tuple(sorted(common))
 
     def decide(self, thread_id: int, assignment: Assignment, fallback: int) -> int:
         """An unassigned action that makes an unsupported (sub)goal true at the
