@@ -6,9 +6,8 @@ from __future__ import annotations
 import pytest
 
 from tests import adl_random, strips_random
-from vbp_asp.asp.compiler import compile_task
-from vbp_asp.asp.encodings import encoding_files
-from vbp_asp.asp.session import HorizonSession, ShotStatus, SolveStats
+from tests.test_plan_union import session_of
+from vbp_asp.asp.session import HorizonSession, ShotStatus
 from vbp_asp.pddl.loader import parse_task
 from vbp_asp.solver import satisficing
 from vbp_asp.solver.options import SolverOptions
@@ -36,11 +35,7 @@ def corridor(rooms: int) -> Task:
 
 
 def _session(task: Task, arguments: tuple[str, ...] = ()) -> HorizonSession:
-    compiled = compile_task(task)
-    session = HorizonSession(compiled, encoding_files("S", compiled.strips), list(arguments),
-                             SolveStats())
-    session.ground_base()
-    return session
+    return session_of(task, arguments=arguments)[0]
 
 
 class Recorder:

@@ -50,9 +50,11 @@ def ring_problem(rooms: int, parcels: list[tuple[int, int]], start: int) -> str:
             f"(:init (at-robot r{start}) (free) {links} {init}) (:goal (and {goal})))")
 
 
-def session_of(task: Task, nogoods: tuple[frozenset[GroundAction], ...] = ()
-               ) -> tuple[HorizonSession, GroundTask]:
-    session = HorizonSession(compile_task(task, nogoods=nogoods), encoding_files("S"), [],
+def session_of(task: Task, nogoods: tuple[frozenset[GroundAction], ...] = (),
+               arguments: tuple[str, ...] = ()) -> tuple[HorizonSession, GroundTask]:
+    """A mode-S session of ``task`` with ``base`` grounded, and its ground task."""
+    compiled = compile_task(task, nogoods=nogoods)
+    session = HorizonSession(compiled, encoding_files("S", compiled.strips), list(arguments),
                              SolveStats())
     return session, session.ground_base()
 
