@@ -14,7 +14,7 @@
 % Reads:  candidate/1, pre/2, npre/2, add/2, del/2, cost/2, first(F,A), next(F,A,B),
 %         last(F,A) (A's position in F's chain), chained/1, holds/2, and the groups
 %         of interchangeable actions (merged/1, opre/2, alts/1, alt1/2, altn/2,
-%         altpre/3: vbp_asp/asp/groups.py).
+%         altpre/3, altnot/2: vbp_asp/asp/groups.py).
 % Writes: occurs(A,t), val(F,A,t) (F holds just before A runs in step t), the
 %         external inactive(t) (the driver switches off steps beyond the horizon),
 %         holds(F,t), added/2, deleted/2, used/1, altok(A,I,t) (member I of A's
@@ -22,7 +22,7 @@
 
 #defined first/2.  #defined next/3.  #defined last/2.  #defined chained/1.
 #defined merged/1.  #defined opre/2.  #defined alts/1.  #defined alt1/2.  #defined altn/2.
-#defined altpre/3.
+#defined altpre/3.  #defined altnot/2.
 
 parallel.  % for groups_show.lp
 
@@ -47,6 +47,8 @@ holds(F,t) :- holds(F,t-1), not chained(F).
 % holds where A runs: one fluent F (alt1) or several (altn: altok).
 altok(A,I,t) :- occurs(A,t), altn(A,I), val(F,A,t) : altpre(A,I,F).
 :- occurs(A,t), alts(A), not val(F,A,t) : alt1(A,F); not altok(A,I,t) : altn(A,I).
+% An implied group (an exact invariant decides): none of altnot(A,_) holds there.
+:- occurs(A,t), altnot(A,F), val(F,A,t).
 
 added(F,t)   :- occurs(A,t), add(A,F).
 deleted(F,t) :- occurs(A,t), del(A,F).

@@ -8,7 +8,9 @@
 % plan of at most the horizon's steps and cost <= the bound (clingo's brave
 % consequences, projected onto the actions). A chosen representative of a group of
 % interchangeable actions puts in the union every member whose preconditions hold
-% where it runs: each gives a plan of its own.
+% where it runs: each gives a plan of its own. The representative of an implied group
+% (no grouped/1: an invariant decides where some member can run) stands for itself
+% here, and the driver puts all its members in the union (vbp_asp/asp/groups.py).
 % Reads:  candidate/1 (relevance.lp), occurs/2, val/3, grouped/1, member/3, altpre/3.
 % Writes: in_plan(A) (shown), fresh; the externals seen(A) (false until the driver
 %         sets them).

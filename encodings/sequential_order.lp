@@ -11,14 +11,14 @@
 % Measured: refuting horizons of the pinned kitchen views gets 5-20x faster, while
 % on IPC tasks whose first plan is optimal it slows solving down 1-3x; hence the
 % external order_on, false until a refutation shot of the driver times out.
-% Reads:  occurs/2, pre/2, npre/2, altpre/3, added/2, deleted/2, used/1, aid(A,I) (distinct
+% Reads:  occurs/2, pre/2, npre/2, altpre/3, altnot/2, added/2, deleted/2, used/1, aid(A,I) (distinct
 %         positive integers per candidate action, from the driver), order_pairs (from
 %         the driver for small tasks: one constraint per pair of actions, which
 %         propagates better; otherwise one #sum per step, linear in the actions).
 % Writes: changed(F,t), mentions(F,t), depends(t) (B at t is not independent of
 %         the action at t-1), the external order_on.
 
-#defined order_pairs/0.  #defined altpre/3.
+#defined order_pairs/0.  #defined altpre/3.  #defined altnot/2.
 #external order_on.
 
 #program step(t).
@@ -27,7 +27,8 @@ changed(F,t)  :- added(F,t).
 changed(F,t)  :- deleted(F,t).
 mentions(F,t) :- occurs(A,t), pre(A,F).
 mentions(F,t) :- occurs(A,t), npre(A,F).
-mentions(F,t) :- occurs(A,t), altpre(A,_,F).  % any member of A's group (groups.lp)
+mentions(F,t) :- occurs(A,t), altpre(A,_,F).  % any member of A's group (groups.py)
+mentions(F,t) :- occurs(A,t), altnot(A,F).    % an implied group's excluded fluents
 
 depends(t) :- t > 1, changed(F,t-1), mentions(F,t).
 depends(t) :- t > 1, mentions(F,t-1), changed(F,t).

@@ -4,7 +4,8 @@
 % exists_step.lp has its own transition rules).
 % Reads:  occurs(A,t) (chosen there), pre/2, npre/2, add/2, del/2, cost/2, holds/2, and
 %         the groups of interchangeable actions (opre/2, alts/1, alt1/2, altn/2,
-%         altpre/3: vbp_asp/asp/groups.py; sequential.lp chooses representatives only).
+%         altpre/3, altnot/2: vbp_asp/asp/groups.py; sequential.lp chooses
+%         representatives only).
 %         del(A,F) is the *effective* delete: the compiler omits deletes that the
 %         same instance also adds (PDDL: add wins), so add/2 and del/2 are disjoint.
 % Writes:
@@ -20,6 +21,7 @@
 % for a STRIPS task.
 #defined derived/1.
 #defined opre/2.  #defined alts/1.  #defined alt1/2.  #defined altn/2.  #defined altpre/3.
+#defined altnot/2.
 
 #program step(t).
 
@@ -30,6 +32,8 @@
 % holds before the step: one fluent F (alt1) or several (altn: altok).
 altok(A,I,t) :- occurs(A,t), altn(A,I), holds(F,t-1) : altpre(A,I,F).
 :- occurs(A,t), alts(A), not holds(F,t-1) : alt1(A,F); not altok(A,I,t) : altn(A,I).
+% An implied group (an exact invariant decides): none of altnot(A,_) holds before.
+:- occurs(A,t), altnot(A,F), holds(F,t-1).
 
 added(F,t)   :- occurs(A,t), add(A,F).
 deleted(F,t) :- occurs(A,t), del(A,F).

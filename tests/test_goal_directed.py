@@ -7,7 +7,8 @@ import pytest
 
 from tests import adl_random, strips_random
 from tests.test_plan_union import session_of
-from vbp_asp.asp.session import HorizonSession, ShotStatus
+from vbp_asp.asp.session import HorizonSession
+from vbp_asp.asp.shots import ShotStatus
 from vbp_asp.pddl.loader import parse_task
 from vbp_asp.solver import satisficing
 from vbp_asp.solver.options import SolverOptions

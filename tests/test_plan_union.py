@@ -11,7 +11,8 @@ import pytest
 from tests.test_planner import HEATER_VIEWS, HEATERS, HEATERS_PROBLEM
 from vbp_asp.asp.compiler import compile_task
 from vbp_asp.asp.encodings import encoding_files
-from vbp_asp.asp.session import HorizonSession, SolveStats
+from vbp_asp.asp.session import HorizonSession
+from vbp_asp.asp.shots import SolveStats
 from vbp_asp.pddl.loader import parse_task
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import GroundAction, Task

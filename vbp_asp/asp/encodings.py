@@ -44,6 +44,10 @@ _ENCODINGS: Mapping[str, tuple[str, ...]] = {
 #: actions (:mod:`vbp_asp.asp.groups`); a session loading one adds the groups' facts.
 CHOOSING_REPRESENTATIVES = frozenset({"exists_step.lp", "sequential.lp"})
 
+#: The encodings that read the action order ``aid/2``; a session loading none adds
+#: no ``aid`` facts (one per candidate).
+READING_AIDS = frozenset({"sequential_order.lp"})
+
 #: The encodings whose sessions may let clasp decide as a planner
 #: (:mod:`vbp_asp.asp.goal_directed`: it reads their occurs/2, holds/2, added/2).
 DECIDING_GOAL_DIRECTED = frozenset({"exists_step.lp", "exists_step_adl.lp"})

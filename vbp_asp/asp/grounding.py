@@ -11,7 +11,7 @@ from that the driver computes, outside ASP,
   per fluent ``first/2``, ``next/3``, ``last/2`` chain the actions that mention or
   change it in that order (read by ``exists_step.lp``);
 - the LM-cut bound and landmarks (:mod:`vbp_asp.search.lmcut`, :func:`landmark_facts`);
-- the ground mutex groups of the verified invariants (:func:`mutex_facts`).
+- the ground mutex groups of the verified invariants (:func:`mutex_groups`).
 
 Both are added as facts through the backend before the first step is grounded.
 """
@@ -176,20 +176,21 @@ def _read_tables(atoms: clingo.SymbolicAtoms, index: dict[Symbol, int],
     return tables, cost
 
 
-def order_facts(grounded: Grounded) -> list[Symbol]:
-    """``aid(A,I)`` (1-based position), the per-fluent chains first/next/last and
-    ``chained(F)`` for every fluent some candidate that can be chosen mentions or
-    changes (a group's representative: the preconditions of all its members), and
-    the facts of the groups (:func:`vbp_asp.asp.groups.group_facts`)."""
+def order_facts(grounded: Grounded, numbered: bool = True) -> list[Symbol]:
+    """With ``numbered`` ``aid(A,I)`` (1-based position); the per-fluent chains
+    first/next/last and ``chained(F)`` for every fluent some candidate that can be
+    chosen mentions or changes (a group's representative: the preconditions it is
+    checked for, :meth:`~vbp_asp.asp.groups.ActionGroups.mentioned`), and the facts
+    of the groups (:func:`vbp_asp.asp.groups.group_facts`)."""
     task, actions, adl, groups = grounded.task, grounded.actions, grounded.adl, grounded.groups
-    facts = [Function("aid", [act, Number(i)]) for i, act in enumerate(actions, start=1)]
+    facts = [Function("aid", [act, Number(i)])
+             for i, act in enumerate(actions, start=1)] if numbered else []
     touching: dict[int, list[int]] = {}
     for i in range(len(actions)):
         if groups is not None and groups.rep[i] != i:
             continue  # only the representative is chosen
-        mentioned = {*task.pre[i], *task.npre[i], *task.add[i], *task.delete[i]}
-        if groups is not None:
-            mentioned |= groups.mentioned(i, task)
+        mentioned = {*task.npre[i], *task.add[i], *task.delete[i]}
+        mentioned |= groups.mentioned(i, task) if groups is not None else set(task.pre[i])
         if adl is not None:
             mentioned = (mentioned | adl.touched[i] | adl.support[i]) - adl.derived
         for fluent in mentioned:
@@ -229,42 +230,53 @@ def landmark_facts(grounded: Grounded, cuts: Iterable[Sequence[int]]) -> list[Sy
     return facts
 
 
-def mutex_facts(task: Task, ground: GroundTask) -> list[Symbol]:
-    """``mutex(G,F)`` for the ground groups of the task's verified invariants
-    (:mod:`vbp_asp.task.invariants`: at most one atom of a group holds in any
-    reachable state), and ``mutex_exact(G)`` when exactly one always holds: one
-    atom of G is true initially and every candidate action that deletes an atom
-    of G adds another one (so the count never drops below one)."""
+def mutex_groups(task: Task, ground: GroundTask) -> list[tuple[frozenset[int], bool]]:
+    """The ground groups of the task's verified invariants (:mod:`vbp_asp.task.invariants`:
+    at most one atom of a group holds in any reachable state) as fluent numbers
+    of ``ground``, each with whether it is *exact*: exactly one holds always,
+    since one atom of it is true initially and every candidate action that
+    deletes an atom of it adds another one (so the count never drops below one)."""
     atoms = list(ground.fluents)
     index = {atom: i for i, atom in enumerate(atoms)}
     init = set(ground.init)
-    facts: list[Symbol] = []
-    number = 0
+    deleters: dict[int, list[int]] = {}
+    for i, dels in enumerate(ground.delete):
+        for fluent in dels:
+            deleters.setdefault(fluent, []).append(i)
+    groups: list[tuple[frozenset[int], bool]] = []
     for invariant in synthesize_invariants(task):
         for group in invariant.ground_groups(task, atoms):
-            number += 1
-            members = {index[atom] for atom in group}
-            for fluent in sorted(members):
-                facts.append(Function("mutex", [Number(number),
-                                                fluent_symbol(ground.fluents[fluent])]))
-            if len(members & init) == 1 and all(
-                    not members.intersection(dels) or members.intersection(adds)
-                    for adds, dels in zip(ground.add, ground.delete)):
-                facts.append(Function("mutex_exact", [Number(number)]))
-    return facts
+            members = frozenset(index[atom] for atom in group)
+            exact = len(members & init) == 1 and all(
+                members.intersection(ground.add[i])
+                for fluent in members for i in deleters.get(fluent, ()))
+            groups.append((members, exact))
+    return groups
 
 
 class Mutexes:
-    """The ground mutex groups of a task's verified invariants as facts
-    (:func:`mutex_facts`), computed on first use and then
-    shared by every session of the task: a task the state-space search settles
-    at once never needs them, and their synthesis takes ~0.05 s per kitchen view."""
+    """The ground mutex groups of a task's verified invariants (:func:`mutex_groups`),
+    computed on first use and then shared by every session of the task (they
+    all ground the same ground task): a task the state-space search settles at
+    once never needs them, and their synthesis takes ~0.05 s per kitchen view."""
 
-    def __init__(self, task: Task, ground: GroundTask) -> None:
-        self._task, self._ground = task, ground
-        self._facts: list[clingo.Symbol] | None = None
+    def __init__(self, task: Task) -> None:
+        self._task = task
+        self._groups: list[tuple[frozenset[int], bool]] | None = None
 
-    def facts(self) -> list[clingo.Symbol]:
-        if self._facts is None:
-            self._facts = mutex_facts(self._task, self._ground)
-        return self._facts
+    def groups(self, ground: GroundTask) -> list[tuple[frozenset[int], bool]]:
+        """The groups of ``ground`` (the task's ground task), with their exactness."""
+        if self._groups is None:
+            self._groups = mutex_groups(self._task, ground)
+        return self._groups
+
+    def facts(self, grounded: Grounded) -> list[Symbol]:
+        """``mutex(G,F)`` for every group (read by ``mutex.lp``) and
+        ``mutex_exact(G)`` for the exact ones."""
+        facts: list[Symbol] = []
+        for number, (members, exact) in enumerate(self.groups(grounded.task), start=1):
+            facts.extend(Function("mutex", [Number(number), grounded.fluents[fluent]])
+                         for fluent in sorted(members))
+            if exact:
+                facts.append(Function("mutex_exact", [Number(number)]))
+        return facts

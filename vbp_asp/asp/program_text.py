@@ -24,13 +24,16 @@ optimal cost, because horizon h holds every plan of at most h steps.
 
 from __future__ import annotations
 
+import dataclasses
+
 from clingo import Symbol
 
 from vbp_asp.asp.compiler import CompiledTask, compile_task
 from vbp_asp.asp.encodings import encoding_files, encoding_path
 from vbp_asp.asp.fixed_horizon import unroll_files
-from vbp_asp.asp.grounding import Mutexes, landmark_facts, order_facts
-from vbp_asp.asp.session import HorizonSession, SolveStats
+from vbp_asp.asp.grounding import landmark_facts, order_facts
+from vbp_asp.asp.session import HorizonSession
+from vbp_asp.asp.shots import SolveStats
 from vbp_asp.search.lmcut import lmcut_of
 from vbp_asp.task.model import Nogoods, Pins, Task
 
@@ -70,8 +73,11 @@ def derived_facts(task: Task, compiled: CompiledTask, letter: str) -> list[Symbo
     session = HorizonSession(compiled, encoding_files(letter, compiled.strips), [], SolveStats(),
                              size_stats=False)
     ground = session.ground_base()
-    assert session.base is not None
-    facts = order_facts(session.base) + Mutexes(task, ground).facts()
+    base = session.base
+    assert base is not None
+    if base.groups is not None:  # groups_show.lp names every group's member in clingo
+        base = dataclasses.replace(base, groups=base.groups.named())
+    facts = order_facts(base) + session.mutexes.facts(base)
     if letter == "O":
-        facts += landmark_facts(session.base, lmcut_of(ground).cuts)
+        facts += landmark_facts(base, lmcut_of(ground).cuts)
     return facts

@@ -22,17 +22,21 @@ import dataclasses
 import logging
 import time
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
-from enum import Enum
 from pathlib import Path
 
 import clingo
 from clingo import Function, Number
 
 from vbp_asp.asp.compiler import CompiledTask
-from vbp_asp.asp.encodings import CHOOSING_REPRESENTATIVES, DECIDING_GOAL_DIRECTED, encoding_path
+from vbp_asp.asp.encodings import (
+    CHOOSING_REPRESENTATIVES,
+    DECIDING_GOAL_DIRECTED,
+    READING_AIDS,
+    encoding_path,
+)
 from vbp_asp.asp.goal_directed import GoalDirected
 from vbp_asp.asp.groups import action_groups, pick_members
+from vbp_asp.asp.shots import Model, PlanUnion, ShotResult, ShotStatus, SolveStats
 from vbp_asp.asp.grounding import Grounded, Mutexes, landmark_facts, order_facts, read_ground_task
 from vbp_asp.asp.symbols import action_symbol, fluent_symbol, ground_action
 from vbp_asp.task.ground import GroundTask
@@ -44,54 +48,15 @@ log = logging.getLogger(__name__)
 _WAIT_SLICE = 0.1
 
 
-class ShotStatus(Enum):
-    """How one solve call ended."""
-
-    UNSAT = "unsat"              # no model (under the bound) at this horizon
-    OPTIMAL = "optimal"          # best model found and the search space exhausted
-    INTERRUPTED = "interrupted"  # time limit hit (a model may have been found)
-    SAT = "sat"                  # a model, optimization not requested
-
-
-@dataclass(frozen=True)
-class Model:
-    """A plan read off one answer set; steps in order, actions of a step in aid order
-    (a group's member at its representative's place). ``union``: the actions
-    ``plan_union.lp`` shows (those that could stand in the plan), else empty."""
-
-    plan: tuple[GroundAction, ...]
-    steps: tuple[tuple[GroundAction, ...], ...]
-    cost: int
-    union: frozenset[GroundAction] = frozenset()
-
-
-@dataclass(frozen=True)
-class PlanUnion:
-    """The actions of a set of plans (:meth:`HorizonSession.plan_union`):
-    ``complete`` when every plan asked for was covered, ``exists`` when there
-    is at least one such plan (the empty plan counts)."""
-
-    actions: frozenset[GroundAction]
-    complete: bool
-    exists: bool
-
-
-@dataclass(frozen=True)
-class ShotResult:
-    """One solve call: how it ended, its last model, and clasp's conflicts in it."""
-
-    status: ShotStatus
-    model: Model | None
-    conflicts: int = 0
-
-
 class HorizonSession:
     """A clingo Control holding base, step(1..h) and check(0..h) of one task."""
 
     def __init__(self, compiled: CompiledTask, encodings: Sequence[Path],
-                 arguments: Sequence[str], stats: SolveStats, size_stats: bool = True) -> None:
+                 arguments: Sequence[str], stats: SolveStats, size_stats: bool = True,
+                 mutexes: Mutexes | None = None) -> None:
         """``stats`` collects times and shots; with ``size_stats`` also the horizon
-        and the ground program size (off for side sessions sharing ``stats``)."""
+        and the ground program size (off for side sessions sharing ``stats``);
+        ``mutexes``: the task's, shared with its other sessions (default: its own)."""
         self._ctl = clingo.Control(list(arguments), logger=_log_clingo, message_limit=20)
         self._stats = stats
         self._size_stats = size_stats
@@ -102,10 +67,12 @@ class HorizonSession:
         self._costs: tuple[int, ...] = ()
         self._aid: dict[clingo.Symbol, int] = {}  # candidate symbol -> its aid index
         self._compiled = compiled
+        self.mutexes = Mutexes(compiled.task) if mutexes is None else mutexes
         self._irrelevant_rules = compiled.irrelevant_rules  # grounded when first asked
         self._goal_directed: GoalDirected | None = None  # registered in ground_base
         self._deciding = any(path.name in DECIDING_GOAL_DIRECTED for path in encodings)
         self._grouping = any(path.name in CHOOSING_REPRESENTATIVES for path in encodings)
+        self._numbered = any(path.name in READING_AIDS for path in encodings)
         #: Asked while a shot runs; True interrupts it (mode O: another prover finished).
         self.stop_when: Callable[[], bool] | None = None
         for path in encodings:
@@ -124,9 +91,11 @@ class HorizonSession:
             for symbol in facts:
                 backend.add_rule([backend.add_atom(symbol)])
 
-    def add_mutexes(self, mutexes: Mutexes) -> None:
-        """Add the verified mutex groups (``mutex.lp`` reads them as redundant constraints)."""
-        self.add_facts(mutexes.facts())
+    def add_mutexes(self) -> None:
+        """Add the verified mutex groups (``mutex.lp`` reads them as redundant
+        constraints); after :meth:`ground_base`."""
+        assert self.base is not None, "ground_base first"
+        self.add_facts(self.mutexes.facts(self.base))
 
     def add_landmarks(self, cuts: Iterable[Sequence[int]]) -> None:
         """Add LM-cut's cuts (indices into the ground task's actions) as landmarks
@@ -158,11 +127,13 @@ class HorizonSession:
         base = read_ground_task(self._ctl.symbolic_atoms, self._compiled.task)
         task = base.task
         if base.adl is None and self._grouping:
-            base = dataclasses.replace(base, groups=action_groups(task, self._compiled.nogoods))
+            groups = action_groups(task, self._compiled.nogoods).with_invariants(task, lambda: (
+                members for members, exact in self.mutexes.groups(task) if exact))
+            base = dataclasses.replace(base, groups=groups)
         self.base = base
         self._actions, self._costs = task.actions, task.cost
         self._aid = {act: i for i, act in enumerate(base.actions)}
-        self.add_facts(order_facts(self.base))
+        self.add_facts(order_facts(self.base, numbered=self._numbered))
         if self._deciding:  # before the first solve, or clasp never asks it
             self._goal_directed = GoalDirected(base)
             self._ctl.register_propagator(self._goal_directed)  # type: ignore[arg-type]
@@ -384,14 +355,16 @@ class HorizonSession:
         """
         by_step: dict[int, list[int]] = {}
         union: set[GroundAction] = set()
+        groups = self.base.groups if self.base is not None else None
         for symbol in model.symbols(shown=True):
             if symbol.name == "occurs" and len(symbol.arguments) == 2:
                 act, t = symbol.arguments
                 by_step.setdefault(t.number, []).append(self._aid[act])
             elif symbol.name == "in_plan" and len(symbol.arguments) == 1:
-                union.add(self._actions[self._aid[symbol.arguments[0]]])
+                i = self._aid[symbol.arguments[0]]  # an implied group: all its members
+                union.update(self._actions[m] for m in (groups.members[i] if groups and i
+                                                        in groups.implied else (i,)))
         indices = [sorted(by_step[t]) for t in sorted(by_step)]
-        groups = self.base.groups if self.base is not None else None
         if groups is not None and groups.members:
             indices = pick_members(groups, self.base.task, indices)
         steps = tuple(tuple(self._actions[i] for i in step) for step in indices)
@@ -401,18 +374,3 @@ class HorizonSession:
 
 def _log_clingo(code: clingo.MessageCode, message: str) -> None:
     log.debug("clingo %s: %s", code.name, message.strip())
-
-
-@dataclass
-class SolveStats:
-    """What one solver call measured (clingo statistics, summed over shots)."""
-
-    horizon: int = 0
-    ground_rules: int = 0
-    ground_atoms: int = 0
-    ground_seconds: float = 0.0
-    solve_seconds: float = 0.0
-    shots: int = 0
-    choices: int = 0  # clingo's choices and conflicts, over the shots
-    conflicts: int = 0
-    searched_states: int = 0  # states of the state-space search that settled it (0: none did)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 
-from vbp_asp.asp.session import Model
+from vbp_asp.asp.shots import Model
 from vbp_asp.search.problem import SearchResult
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop, timed_out

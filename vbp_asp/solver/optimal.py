@@ -64,7 +64,8 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 
-from vbp_asp.asp.session import HorizonSession, Model, ShotStatus
+from vbp_asp.asp.session import HorizonSession
+from vbp_asp.asp.shots import Model, ShotStatus
 from vbp_asp.search.problem import SearchStatus, unsolvable_reason
 from vbp_asp.search.prover import StateSpaceProver
 from vbp_asp.solver.incumbent import Incumbent
@@ -93,7 +94,7 @@ def solve_o(prepared: Prepared) -> Verdict:
                               prepared.options.state_limit, prepared.clock.deadline)
     try:
         if prover.poll() is None:  # not settled in process: clingo needs the mutexes
-            session.add_mutexes(prepared.mutexes)
+            session.add_mutexes()
         _add_derived_facts(session, prepared.ground, bound.cuts)
         outcome = _Search(prepared, bound.value, prover).run()
     finally:

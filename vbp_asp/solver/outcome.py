@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import NamedTuple
 
-from vbp_asp.asp.session import Model, SolveStats
+from vbp_asp.asp.shots import Model, SolveStats
 from vbp_asp.task.model import GroundAction
 from vbp_asp.task.proofs import UnsolvabilityProof
 

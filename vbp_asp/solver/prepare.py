@@ -26,8 +26,8 @@ from dataclasses import dataclass
 
 from vbp_asp.asp.compiler import CompiledTask, compile_task
 from vbp_asp.asp.encodings import encoding_files
-from vbp_asp.asp.grounding import Mutexes
-from vbp_asp.asp.session import HorizonSession, SolveStats
+from vbp_asp.asp.session import HorizonSession
+from vbp_asp.asp.shots import SolveStats
 from vbp_asp.search.lmcut import LmCut, lmcut_of
 from vbp_asp.search.astar import astar
 from vbp_asp.search.problem import SearchProblem, SearchStatus, budget
@@ -44,8 +44,8 @@ class Prepared:
     """A task ready for one mode's strategy.
 
     ``session`` holds the mode's encodings with ``base`` grounded, ``ground`` is
-    its ground task and ``problem`` the state-space search's form of it;
-    ``mutexes`` are computed on first use; ``bound`` is mode O's LM-cut (finite;
+    its ground task and ``problem`` the state-space search's form of it
+    (the session's ``mutexes`` are computed on first use); ``bound`` is mode O's LM-cut (finite;
     None in mode S); ``stats`` collects what every session of the call measures.
     """
 
@@ -59,7 +59,6 @@ class Prepared:
     session: HorizonSession
     ground: GroundTask
     problem: SearchProblem
-    mutexes: Mutexes
     bound: LmCut | None = None
 
     def side_session(self, kind: str,
@@ -70,9 +69,9 @@ class Prepared:
         and shots). ``extra`` clingo arguments come before the caller's own."""
         session = HorizonSession(self.compiled, encoding_files(kind, self.compiled.strips),
                                  [*extra, *arguments(self.options)], self.stats,
-                                 size_stats=False)
+                                 size_stats=False, mutexes=self.session.mutexes)
         ground = session.ground_base()
-        session.add_mutexes(self.mutexes)
+        session.add_mutexes()
         return session, ground
 
 
@@ -128,7 +127,7 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
         [{i for i, action in enumerate(ground.actions) if action in nogood}
          for nogood in compiled.nogoods], len(ground.fluents))
     return Prepared(task, mode, compiled, options, clock, emitter(on_event, clock), stats,
-                    session, ground, problem, Mutexes(task, ground), bound)
+                    session, ground, problem, bound)
 
 
 #: What is off for a task outside STRIPS, and why (the command line says it once).

@@ -34,7 +34,8 @@ first plan 3-10x faster; on the IPC regression set it is as fast or faster.
 
 from __future__ import annotations
 
-from vbp_asp.asp.session import HorizonSession, Model, ShotStatus
+from vbp_asp.asp.session import HorizonSession
+from vbp_asp.asp.shots import Model, ShotStatus
 from vbp_asp.search.astar import astar
 from vbp_asp.search.improve import improve, restricted_actions
 from vbp_asp.search.problem import (
@@ -77,7 +78,7 @@ def solve_s(prepared: Prepared) -> Verdict:
         options.max_horizon, prepared.emit)
     if small is not None:
         return Verdict(small, minimal=True)
-    prepared.session.add_mutexes(prepared.mutexes)
+    prepared.session.add_mutexes()
     outcome = solve_satisficing(prepared.task, prepared.session, prepared.clock,
                                 options.max_horizon, options.s_improve_conflicts, prepared.emit,
                                 (prepared.ground, prepared.problem), prepared.compiled.nogoods)
