@@ -189,8 +189,12 @@ def order_facts(grounded: Grounded, numbered: bool = True) -> list[Symbol]:
     for i in range(len(actions)):
         if groups is not None and groups.rep[i] != i:
             continue  # only the representative is chosen
-        mentioned = {*task.npre[i], *task.add[i], *task.delete[i]}
-        mentioned |= groups.mentioned(i, task) if groups is not None else set(task.pre[i])
+        if groups is not None and i in groups.implied:  # no member's rest is checked
+            mentioned = {*groups.mentioned(i, task), *task.npre[i], *task.add[i], *task.delete[i]}
+        else:
+            mentioned = {*task.pre[i], *task.npre[i], *task.add[i], *task.delete[i]}
+            if groups is not None:
+                mentioned |= groups.mentioned(i, task)
         if adl is not None:
             mentioned = (mentioned | adl.touched[i] | adl.support[i]) - adl.derived
         for fluent in mentioned:

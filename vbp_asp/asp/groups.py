@@ -31,8 +31,9 @@ a member has it. The kitchen's ``pour ?l ?from ?to ?p ?h`` in view 2 is one:
 hand, so X = {(inside ?to robot_hand)}. Such a group is *implied*: its
 representative is checked for X (``altnot(A,F)``: F must not hold where it
 runs) and its step programs chain X, not the rest of every member (kitchen
-k = 4, goal 0+2, view 2: 1 152 groups, 1 fluent each instead of 39). With X
-empty (the members cover E, or some members do) there is nothing to check.
+k = 4, goal 0+2, view 2: 1 152 groups, 1 fluent each instead of 39). Where the
+one-fluent rests of some members cover all of E, some member runs everywhere:
+X is empty, nothing is checked.
 Which member an implied representative stands for is the state's choice, so a
 union of plans (:meth:`vbp_asp.asp.session.HorizonSession.plan_union`) takes
 all its members: in the next view the container may stand elsewhere. The
