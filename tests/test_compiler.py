@@ -16,6 +16,7 @@ import clingo
 import pytest
 from clingo import Function, Number, String
 
+from tests.strips_random import random_task
 from tests.task_builder import BENCHMARKS
 from vbp_asp.asp.compiler import CompiledTask, compile_task
 from vbp_asp.asp.encodings import encoding_files
@@ -251,6 +252,41 @@ def test_the_facts_derived_after_grounding_give_the_action_order_and_landmarks()
             'aid(act("stack","a","b"),3)', 'lmcut(1)', 'lmcut(2)', 'lm_disjoint'} <= facts
     assert 'first(f("holding","a"),act("pickup","a"))' in facts
     assert 'next(f("holding","a"),act("pickup","a"),act("stack","a","b"))' in facts
+
+
+@pytest.mark.parametrize("seed", [4, 5, 7, 8, 9, 10, 11])  # of 0-11, those with candidates
+def test_the_chains_hold_the_changers_and_readers_take_the_next_changers_value(seed) -> None:
+    """exists_step.lp chains only the actions that change a fluent; an action that
+    only mentions it reads it before the first changer after it (reads/3) or, with
+    none after it, at the step's end (readslast/2)."""
+    task = random_task(seed)
+    ctl = ground_base(compile_task(task))
+    grounded = read_ground_task(ctl.symbolic_atoms, task)
+    ground = grounded.task
+    position = {symbol: i for i, symbol in enumerate(grounded.actions)}
+    number = {symbol: i for i, symbol in enumerate(grounded.fluents)}
+
+    def changes(fluent: clingo.Symbol, action: int) -> bool:
+        return number[fluent] in (*ground.add[action], *ground.delete[action])
+
+    def mentions(fluent: clingo.Symbol, action: int) -> bool:
+        return number[fluent] in (*ground.pre[action], *ground.npre[action])
+
+    readers = 0
+    for fact in order_facts(grounded):
+        f, *acts = fact.arguments if fact.name in ("first", "next", "last", "reads",
+                                                   "readslast") else (None,)
+        at = [position[a] for a in acts]
+        if fact.name in ("first", "next", "last"):
+            assert all(changes(f, a) for a in at), fact
+            assert at == sorted(at), fact
+        elif fact.name in ("reads", "readslast"):
+            readers += 1
+            reader, after = at[0], at[1] if fact.name == "reads" else len(ground.actions)
+            assert mentions(f, reader) and not changes(f, reader), fact
+            assert not any(changes(f, i) for i in range(reader + 1, after)), fact
+            assert fact.name == "readslast" or changes(f, after), fact
+    assert readers > 0
 
 
 @pytest.mark.parametrize("mode", ["O", "S"])

@@ -8,8 +8,9 @@ from that the driver computes, outside ASP,
 
 - an action order (:func:`order_facts`): ``aid(A,I)`` numbers the candidates by
   their layer in the relaxed planning graph (ties by the symbol order), and
-  per fluent ``first/2``, ``next/3``, ``last/2`` chain the actions that mention or
-  change it in that order (read by ``exists_step.lp``);
+  per fluent ``first/2``, ``next/3``, ``last/2`` chain the actions that change it
+  in that order, ``reads/3`` and ``readslast/2`` link those that only read it
+  (read by ``exists_step.lp``);
 - the LM-cut bound and landmarks (:mod:`vbp_asp.search.lmcut`, :func:`landmark_facts`);
 - the ground mutex groups of the verified invariants (:func:`mutex_groups`).
 
@@ -178,10 +179,12 @@ def _read_tables(atoms: clingo.SymbolicAtoms, index: dict[Symbol, int],
 
 def order_facts(grounded: Grounded, numbered: bool = True) -> list[Symbol]:
     """With ``numbered`` ``aid(A,I)`` (1-based position); the per-fluent chains
-    first/next/last and ``chained(F)`` for every fluent some candidate that can be
-    chosen mentions or changes (a group's representative: the preconditions it is
-    checked for, :meth:`~vbp_asp.asp.groups.ActionGroups.mentioned`), and the facts
-    of the groups (:func:`vbp_asp.asp.groups.group_facts`)."""
+    first/next/last and ``chained(F)`` over the candidates that can be chosen and
+    change F, and ``reads/3``, ``readslast/2`` (:func:`_reader_facts`) for those that
+    only mention it (a group's representative: the preconditions it is checked
+    for, :meth:`~vbp_asp.asp.groups.ActionGroups.mentioned`); the facts of the
+    groups (:func:`vbp_asp.asp.groups.group_facts`). A task with conditional
+    effects chains every action that mentions F (``exists_step_adl.lp``)."""
     task, actions, adl, groups = grounded.task, grounded.actions, grounded.adl, grounded.groups
     facts = [Function("aid", [act, Number(i)])
              for i, act in enumerate(actions, start=1)] if numbered else []
@@ -201,6 +204,12 @@ def order_facts(grounded: Grounded, numbered: bool = True) -> list[Symbol]:
             touching.setdefault(fluent, []).append(i)
     for fluent, chain in touching.items():
         f = grounded.fluents[fluent]
+        if adl is None:  # a reader takes the value before the next changer
+            changers = [i for i in chain if fluent in task.add[i] or fluent in task.delete[i]]
+            facts.extend(_reader_facts(f, chain, set(changers), actions))
+            chain = changers
+            if not chain:
+                continue  # no candidate changes it: holds/2 carries it over
         facts.append(Function("chained", [f]))
         facts.append(Function("first", [f, actions[chain[0]]]))
         for a, b in zip(chain, chain[1:]):
@@ -211,6 +220,24 @@ def order_facts(grounded: Grounded, numbered: bool = True) -> list[Symbol]:
                      for i in range(len(actions)) for f in sorted(adl.support[i]))
     if groups is not None:
         facts.extend(group_facts(groups, task, actions, grounded.fluents))
+    return facts
+
+
+def _reader_facts(fluent: Symbol, chain: list[int], changers: set[int],
+                  actions: tuple[Symbol, ...]) -> list[Symbol]:
+    """``reads(F,R,B)`` for each action R of ``chain`` (in aid order) that mentions
+    but does not change F, with B the first changer after it; ``readslast(F,R)``
+    where no changer follows (``exists_step.lp``: R sees F as B does before it
+    runs, or as the step leaves it)."""
+    facts: list[Symbol] = []
+    following: int | None = None
+    for i in reversed(chain):
+        if i in changers:
+            following = i
+        elif following is None:
+            facts.append(Function("readslast", [fluent, actions[i]]))
+        else:
+            facts.append(Function("reads", [fluent, actions[i], actions[following]]))
     return facts
 
 
