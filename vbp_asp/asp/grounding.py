@@ -194,7 +194,8 @@ def order_facts(grounded: Grounded, numbered: bool = True) -> list[Symbol]:
             continue  # only the representative is chosen
         if groups is not None and i in groups.implied:  # no member's rest is checked
             mentioned = {*groups.mentioned(i, task), *task.npre[i], *task.add[i], *task.delete[i]}
-        else:
+        else:  # built in this order on purpose: the set's order is the chain facts' order,
+            # and clasp's search follows it (another order changed 9 IPC plans of mode S)
             mentioned = {*task.pre[i], *task.npre[i], *task.add[i], *task.delete[i]}
             if groups is not None:
                 mentioned |= groups.mentioned(i, task)
