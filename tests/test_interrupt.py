@@ -64,3 +64,63 @@ def test_signal_stops_plan_cleanly(long_problem: Path, tmp_path: Path, sig: sign
     assert out == ""
     assert list(tmp_path.iterdir()) == []  # neither the plan file nor a temporary one
     assert stopped_after < 5, f"took {stopped_after:.1f}s to stop"
+
+
+# A signal that lands while clingo runs Python code of ours (here its logger, which
+# sends the signal itself, so the race of the test above is certain): clingo's
+# bindings abort the process if that code raises. Shielded, the handler that was in
+# place runs once the call has returned, and raises there.
+_SIGNAL_IN_LOGGER = """
+import os, signal, sys
+import clingo
+from vbp_asp.asp.shield import shielded
+
+signal.signal(signal.SIGINT, signal.default_int_handler)  # were it ignored (a background job)
+signal.signal(signal.SIGTERM, lambda signum, frame: sys.exit(signum))
+
+def logger(code, message):
+    os.kill(os.getpid(), signal.Signals[sys.argv[1]])
+    for _ in range(1000):  # bytecodes, at which Python runs the handler
+        pass
+
+ctl = clingo.Control(logger=logger)
+ctl.add("base", [], "a :- b.")  # grounding logs: b occurs in no rule head
+try:
+    with shielded() if sys.argv[2] == "shielded" else open(os.devnull):
+        ctl.ground([("base", [])])
+except KeyboardInterrupt:
+    sys.exit(3)
+print("ground")
+"""
+
+
+@pytest.mark.parametrize(("sig", "code"), [("SIGINT", 3), ("SIGTERM", signal.SIGTERM)])
+def test_signal_inside_a_clingo_callback_is_raised_after_the_call(sig: str, code: int) -> None:
+    run = subprocess.run([sys.executable, "-c", _SIGNAL_IN_LOGGER, sig, "shielded"],
+                         cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert (run.returncode, run.stdout, run.stderr) == (code, "", "")
+
+
+def test_signal_inside_a_clingo_callback_unshielded_aborts() -> None:
+    # The reason for the shield: without it the same run dies in clingo's C++.
+    run = subprocess.run([sys.executable, "-c", _SIGNAL_IN_LOGGER, "SIGINT", "bare"],
+                         cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert run.returncode not in (0, 3), run
+    assert "KeyboardInterrupt" in run.stderr
+
+
+def test_shield_keeps_the_handlers_and_nests() -> None:
+    from vbp_asp.asp.shield import shielded
+
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            with shielded():
+                with shielded():
+                    signal.raise_signal(signal.SIGINT)
+                    inner_reached = True
+                outer_reached = True
+        assert inner_reached and outer_reached
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    finally:
+        signal.signal(signal.SIGINT, previous)

@@ -6,6 +6,7 @@ from collections.abc import Sequence
 
 import clingo
 
+from vbp_asp.asp.shield import shielded
 from vbp_asp.errors import OptionError
 
 
@@ -16,7 +17,8 @@ def check_clingo_arguments(arguments: Sequence[str]) -> None:
     if not arguments:
         return
     try:
-        clingo.Control(list(arguments), logger=lambda code, message: None)
+        with shielded():
+            clingo.Control(list(arguments), logger=lambda code, message: None)
     except RuntimeError as exc:
         message = str(exc).removeprefix("In context '<libclingo>': ").strip()
         raise OptionError(f"--clingo: clingo refuses {' '.join(arguments)!r}: {message}") \

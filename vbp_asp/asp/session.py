@@ -36,6 +36,7 @@ from vbp_asp.asp.encodings import (
 )
 from vbp_asp.asp.goal_directed import GoalDirected
 from vbp_asp.asp.groups import action_groups, pick_members
+from vbp_asp.asp.shield import shielded
 from vbp_asp.asp.shots import Model, PlanUnion, ShotResult, ShotStatus, SolveStats
 from vbp_asp.asp.grounding import Grounded, Mutexes, landmark_facts, order_facts, read_ground_task
 from vbp_asp.asp.symbols import action_symbol, fluent_symbol, ground_action
@@ -75,10 +76,11 @@ class HorizonSession:
         self._numbered = any(path.name in READING_AIDS for path in encodings)
         #: Asked while a shot runs; True interrupts it (mode O: another prover finished).
         self.stop_when: Callable[[], bool] | None = None
-        for path in encodings:
-            self._ctl.load(str(path))
+        with shielded():
+            for path in encodings:
+                self._ctl.load(str(path))
         self.add_facts(compiled.facts)
-        self._ctl.add("base", [], compiled.rules)
+        self._add("base", compiled.rules)
 
     @property
     def stats(self) -> SolveStats:
@@ -190,9 +192,14 @@ class HorizonSession:
         if self._size_stats:
             self._stats.horizon = max(self._stats.horizon, horizon)
 
+    def _add(self, part: str, rules: str) -> None:
+        with shielded():  # clingo's parser logs through _log_clingo
+            self._ctl.add(part, [], rules)
+
     def _ground(self, parts: list[tuple[str, list[clingo.Symbol]]]) -> None:
         started = time.monotonic()
-        self._ctl.ground(parts)
+        with shielded():
+            self._ctl.ground(parts)
         self._stats.ground_seconds += time.monotonic() - started
 
     # -- solving ------------------------------------------------------------------
@@ -232,8 +239,9 @@ class HorizonSession:
 
         started = time.monotonic()
         deadline = None if time_limit is None else started + time_limit
-        with self._ctl.solve(on_model=on_model,
-                             async_=True) as handle:  # type: ignore[union-attr]
+        with shielded():  # the propagator's init runs inside
+            handle = self._ctl.solve(on_model=on_model, async_=True)  # type: ignore[union-attr]
+        with handle:
             # Wait in short slices: Python handles signals (Ctrl-C, SIGTERM) only
             # between calls, so one long wait would delay an interruption.
             finished = False
@@ -291,7 +299,7 @@ class HorizonSession:
             return PlanUnion(frozenset(), complete=True, exists=False)
         if not self.extend_to(min(horizon + extra_steps, max_horizon), deadline):
             return PlanUnion(frozenset(shot.model.plan), complete=False, exists=True)
-        self._ctl.add("base", [], encoding_path("plan_union.lp").read_text(encoding="utf-8"))
+        self._add("base", encoding_path("plan_union.lp").read_text(encoding="utf-8"))
         self._ground([("union", [])])
         while shot.model is not None:
             for action in shot.model.union - seen:
@@ -316,7 +324,7 @@ class HorizonSession:
         ``candidate``, and of projected schemas the ``irrelevant`` part, grounded
         here): no plan needs them, but a plan may contain them."""
         if self._irrelevant_rules:
-            self._ctl.add("irrelevant", [], self._irrelevant_rules)
+            self._add("irrelevant", self._irrelevant_rules)
             self._ground([("irrelevant", [])])
             self._irrelevant_rules = ""
         atoms = self._ctl.symbolic_atoms
