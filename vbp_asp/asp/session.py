@@ -263,11 +263,15 @@ class HorizonSession:
         self._stats.conflicts += conflicts
         self._record_size()
         model = found[-1] if found else None
-        if not finished or result.interrupted or result.unknown:  # unknown: solve_limit
+        # The solve limit ends a search without a model as unknown, but one that
+        # has a model as satisfiable: an optimization that is not exhausted was
+        # stopped (the budget ran out after a model), its model is no optimum.
+        if not finished or result.interrupted or result.unknown \
+                or (optimize and model is not None and not result.exhausted):
             return ShotResult(ShotStatus.INTERRUPTED, model, conflicts)
         if model is None:
             return ShotResult(ShotStatus.UNSAT, None, conflicts)
-        if optimize and result.exhausted:
+        if optimize:
             return ShotResult(ShotStatus.OPTIMAL, model, conflicts)
         return ShotResult(ShotStatus.SAT, model, conflicts)
 

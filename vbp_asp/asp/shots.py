@@ -15,7 +15,7 @@ class ShotStatus(Enum):
 
     UNSAT = "unsat"              # no model (under the bound) at this horizon
     OPTIMAL = "optimal"          # best model found and the search space exhausted
-    INTERRUPTED = "interrupted"  # time limit hit (a model may have been found)
+    INTERRUPTED = "interrupted"  # out of time or conflicts (a model may have been found)
     SAT = "sat"                  # a model, optimization not requested
 
 
