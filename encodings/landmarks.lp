@@ -5,6 +5,8 @@
 % actions) contains an action of every cut. lm_disjoint: no action is in two
 % cuts (always so with uniform costs), so one step hits at most one cut and at
 % step S of a plan with horizon t at most t-S cuts can still be unhit.
+% Measured (97 STRIPS IPC instances, mode O with clingo alone, 10 s): 51 proven
+% with it, 50 without; a small gain, kept.
 % Reads:  lmcut/1, lm/2, lm_disjoint/0, occurs/2, query/1.
 % Writes: lmhit(I,t) (an action of cut I occurs at t), lmby(I,t) (cut I
 %         was hit at some step <= t).

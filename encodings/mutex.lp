@@ -6,6 +6,9 @@
 % truck). Implied by the initial state and the actions, the constraint lets the
 % solver reason backwards from the goal without impossible intermediate states.
 % mutex_exact(G): exactly one atom of G holds in every reachable state.
+% Measured on the 97 STRIPS IPC instances (one view; BENCHMARKS.md, "What each
+% redundant encoding buys"): mode S, 20 s, solves 91 with it and 86 without (2.7x
+% the conflicts on the 86); mode O with clingo alone, 10 s, proves 51 and 45.
 % Reads:  mutex/2, mutex_exact/1, holds/2.
 % Writes: nothing.
 

@@ -8,9 +8,12 @@
 % such swaps the one smallest in the action order aid/2 has no independent pair
 % with aid(B) < aid(A) (bubble sort), so forbidding that pattern loses no plan
 % and no cost: each class of plans equal up to commuting actions keeps one member.
-% Measured: refuting horizons of the pinned kitchen views gets 5-20x faster, while
-% on IPC tasks whose first plan is optimal it slows solving down 1-3x; hence the
-% external order_on, false until a refutation shot of the driver times out.
+% Measured: refuting horizon 22 of kitchen goal 1+5's pinned last view takes 4.8 s
+% with it and 32.6 s without (plain clingo on the exported program); on the 97
+% STRIPS IPC instances (mode O with clingo alone, 10 s) 51 are proven with it and
+% 49 without, at 1.5x the ground rules. It costs rules and propagation where the
+% first plan is optimal, hence the external order_on, false until a refutation
+% shot of the driver runs out of its slice.
 % Reads:  occurs/2, pre/2, npre/2, altpre/3, altnot/2, added/2, deleted/2, used/1, aid(A,I) (distinct
 %         positive integers per candidate action, from the driver), order_pairs (from
 %         the driver for small tasks: one constraint per pair of actions, which
