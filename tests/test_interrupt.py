@@ -124,3 +124,36 @@ def test_shield_keeps_the_handlers_and_nests() -> None:
         assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
     finally:
         signal.signal(signal.SIGINT, previous)
+
+
+_SIGNAL_IN_INIT = """
+import os, signal, sys
+from tests.test_plan_union import RING, ring_problem, session_of
+from vbp_asp.asp.goal_directed import GoalDirected
+from vbp_asp.pddl.loader import parse_task
+
+signal.signal(signal.SIGINT, signal.default_int_handler)
+init = GoalDirected.init
+
+def init_with_signal(self, control):
+    os.kill(os.getpid(), signal.SIGINT)
+    for _ in range(1000):
+        pass
+    init(self, control)
+
+session, _ = session_of(parse_task(RING, ring_problem(4, [(0, 2)], 1)))
+session.extend_to(3)
+GoalDirected.init = init_with_signal
+try:
+    session.solve(optimize=False)
+except KeyboardInterrupt:
+    GoalDirected.init = init
+    shot = session.solve(optimize=False)  # the interrupted search was closed
+    print(shot.status.name)
+"""
+
+
+def test_a_signal_in_the_propagators_init_closes_the_search_it_started() -> None:
+    run = subprocess.run([sys.executable, "-c", _SIGNAL_IN_INIT], cwd=ROOT,
+                         capture_output=True, text=True, timeout=60)
+    assert (run.returncode, run.stdout, run.stderr) == (0, "SAT\n", "")

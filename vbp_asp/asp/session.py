@@ -18,6 +18,7 @@ each model's representatives back as the members they stand for.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import logging
 import time
@@ -239,9 +240,11 @@ class HorizonSession:
 
         started = time.monotonic()
         deadline = None if time_limit is None else started + time_limit
-        with shielded():  # the propagator's init runs inside
-            handle = self._ctl.solve(on_model=on_model, async_=True)  # type: ignore[union-attr]
-        with handle:
+        with contextlib.ExitStack() as closing:
+            with shielded():  # the propagator's init runs inside; a deferred signal
+                # raised on the way out still closes (cancels) the search it started
+                handle = closing.enter_context(
+                    self._ctl.solve(on_model=on_model, async_=True))  # type: ignore[arg-type]
             # Wait in short slices: Python handles signals (Ctrl-C, SIGTERM) only
             # between calls, so one long wait would delay an interruption.
             finished = False
