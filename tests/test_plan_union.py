@@ -52,10 +52,11 @@ def ring_problem(rooms: int, parcels: list[tuple[int, int]], start: int) -> str:
 
 
 def session_of(task: Task, nogoods: tuple[frozenset[GroundAction], ...] = (),
-               arguments: tuple[str, ...] = ()) -> tuple[HorizonSession, GroundTask]:
-    """A mode-S session of ``task`` with ``base`` grounded, and its ground task."""
+               arguments: tuple[str, ...] = (), mode: str = "S"
+               ) -> tuple[HorizonSession, GroundTask]:
+    """A session of ``task`` in ``mode`` with ``base`` grounded, and its ground task."""
     compiled = compile_task(task, nogoods=nogoods)
-    session = HorizonSession(compiled, encoding_files("S", compiled.strips), list(arguments),
+    session = HorizonSession(compiled, encoding_files(mode, compiled.strips), list(arguments),
                              SolveStats())
     return session, session.ground_base()
 

@@ -12,17 +12,13 @@ from __future__ import annotations
 
 import pytest
 
-from tests.test_plan_union import RING, ring_problem
+from tests.test_plan_union import RING, ring_problem, session_of
 from tests.test_search_engine import optimum
-from vbp_asp.asp.compiler import compile_task
-from vbp_asp.asp.encodings import encoding_files
-from vbp_asp.asp.session import HorizonSession
-from vbp_asp.asp.shots import ShotStatus, SolveStats
+from vbp_asp.asp.shots import ShotStatus
 from vbp_asp.pddl.loader import parse_task
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import Status
 from vbp_asp.solver.solve import solve
-from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import Task
 from vbp_asp.task.validate import validate_plan
 
@@ -34,16 +30,10 @@ def _task() -> Task:
     return parse_task(RING, ring_problem(6, PARCELS, 2))
 
 
-def _session(task: Task, mode: str) -> tuple[HorizonSession, GroundTask]:
-    compiled = compile_task(task)
-    session = HorizonSession(compiled, encoding_files(mode, compiled.strips), [], SolveStats())
-    return session, session.ground_base()
-
-
 @pytest.mark.parametrize("mode", ["O", "S"])
 def test_an_optimization_out_of_conflicts_is_interrupted_not_finished(mode: str) -> None:
     task = _task()
-    session, _ = _session(task, mode)
+    session, _ = session_of(task, mode=mode)
     session.extend_to(18 if mode == "O" else 10)
     best = session.solve(optimize=True)
     assert best.status is ShotStatus.OPTIMAL and best.model is not None
@@ -62,7 +52,7 @@ def test_an_optimization_out_of_conflicts_is_interrupted_not_finished(mode: str)
 
 
 def test_a_first_model_is_sat_whatever_the_budget() -> None:
-    session, _ = _session(_task(), "O")
+    session, _ = session_of(_task(), mode="O")
     session.extend_to(18)
     shot = session.solve(optimize=False, conflicts=1_000)
     assert shot.status is ShotStatus.SAT and shot.model is not None
@@ -76,6 +66,6 @@ def test_mode_o_with_tiny_slices_proves_only_the_optimum(slice_: int) -> None:
     found = solve(task, "O", options=SolverOptions(timeout=60, state_limit=0,
                                                     o_slice_conflicts=slice_))
     assert found.status is Status.SOLVED_OPTIMALLY, found.reason
-    _, ground = _session(task, "O")
+    _, ground = session_of(task, mode="O")
     assert found.cost == optimum(ground) == 13
     assert validate_plan(task, found.plan).valid
