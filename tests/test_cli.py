@@ -252,7 +252,7 @@ def test_kept_programs_of_a_recovered_run_hold_the_nogoods_for_plain_clingo(tmp_
 def test_views_prints_a_file_that_plan_and_load_views_read(lamp, tmp_path, capsys) -> None:
     from vbp_asp.pddl.loader import load_task
     from vbp_asp.vbp.derive import derive_views
-    from vbp_asp.vbp.views import load_views
+    from vbp_asp.vbp.viewsfile import load_views
 
     domain, problem = lamp()
     assert main(["views", domain, problem]) == exitcodes.SOLVED

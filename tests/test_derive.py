@@ -30,7 +30,8 @@ from vbp_asp.vbp.derive import (
     resolve_views,
 )
 from vbp_asp.vbp.options import PlanOptions
-from vbp_asp.vbp.views import ViewSpec, load_views, parse_views
+from vbp_asp.vbp.views import ViewSpec
+from vbp_asp.vbp.viewsfile import load_views, parse_views
 
 ROOT = Path(__file__).resolve().parents[1]
 KITCHEN = ROOT / "domains" / "kitchen"

@@ -33,7 +33,7 @@ from vbp_asp.task.model import (
 from vbp_asp.task.graph import derived_dependencies
 from vbp_asp.vbp.derive import derive_hierarchy, hierarchy_yaml
 from vbp_asp.vbp.filter import filter_task
-from vbp_asp.vbp.views import parse_views
+from vbp_asp.vbp.viewsfile import parse_views
 
 
 def L(text: str) -> Lit:

@@ -91,7 +91,7 @@ def test_pins_derived_from_the_records_agree_with_the_programs(problems: Path) -
     from vbp_asp.cli.html_report import recorded_pins, report_views
     from vbp_asp.pddl.loader import load_task
     from vbp_asp.vbp.planner import plan_task
-    from vbp_asp.vbp.views import load_views
+    from vbp_asp.vbp.viewsfile import load_views
 
     task = load_task(DOMAIN, problems / "4.pddl")
     spec = load_views(VIEWS, task)

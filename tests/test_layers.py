@@ -23,6 +23,8 @@ from __future__ import annotations
 import ast
 import importlib
 import pkgutil
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -161,3 +163,35 @@ def test_the_public_api_is_all_the_package_lists() -> None:
     assert sorted(public) == sorted(vbp_asp.__all__)
     for name in vbp_asp.__all__:
         assert getattr(vbp_asp, name) is not None
+
+
+#: What ``plan`` without a views file never needs: YAML (views and catalog files),
+#: the catalog, the explanation of an unsolvable task (its own command), the pins
+#: file and clingo's AST (both only to write a program for plain clingo).
+NOT_FOR_PLAIN_PLAN = ("yaml", "vbp_asp.vbp.viewsfile", "vbp_asp.vbp.catalog",
+                      "vbp_asp.solver.explain", "vbp_asp.vbp.pinfile", "clingo.ast")
+
+_LAMP = ("(define (domain lamp) (:requirements :strips) (:predicates (on) (off))"
+         " (:action switch :parameters () :precondition (off) :effect (and (on) (not (off)))))",
+         "(define (problem p) (:domain lamp) (:init (off)) (:goal (on)))",
+         "groups:\n  all: [on, off]\nviews:\n  - [all]\n")
+
+
+def _imported_by_plan(tmp_path: Path, *extra: str) -> set[str]:
+    """The modules of NOT_FOR_PLAIN_PLAN that a fresh ``vbp-asp plan`` process imports."""
+    for name, text in zip(("d.pddl", "p.pddl", "v.yaml"), _LAMP):
+        (tmp_path / name).write_text(text)
+    code = ("import sys\nfrom vbp_asp.cli.main import main\n"
+            f"code = main(['plan', 'd.pddl', 'p.pddl', '-q', *{list(extra)!r}])\n"
+            f"print(' '.join(m for m in {NOT_FOR_PLAIN_PLAN!r} if m in sys.modules))\n"
+            "sys.exit(code)")
+    run = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True,
+                         text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    return set(run.stdout.splitlines()[-1].split())
+
+
+def test_plan_without_a_views_file_imports_no_yaml_nor_other_commands(tmp_path: Path) -> None:
+    """Start-up is part of every plan's latency: ``plan`` imports what it uses."""
+    assert _imported_by_plan(tmp_path) == set()
+    assert _imported_by_plan(tmp_path, "--views", "v.yaml") == {"yaml", "vbp_asp.vbp.viewsfile"}

@@ -15,7 +15,8 @@ from vbp_asp.vbp.modify import (
     pins_for_view,
     restrict_task,
 )
-from vbp_asp.vbp.views import ViewSpec, parse_views
+from vbp_asp.vbp.views import ViewSpec
+from vbp_asp.vbp.viewsfile import parse_views
 
 # The three actions of the paper's Table III, plus a fridge (view-1 plans need
 # it), a device-only action (removed whole until view 3) and a zero-parameter one.

@@ -24,7 +24,8 @@ from vbp_asp.vbp.optimum import prove_optimum
 from vbp_asp.vbp.options import PlanOptions
 from vbp_asp.vbp.planner import plan_task
 from vbp_asp.vbp.program import view_program
-from vbp_asp.vbp.views import ViewSpec, parse_views
+from vbp_asp.vbp.views import ViewSpec
+from vbp_asp.vbp.viewsfile import parse_views
 
 KITCHEN = Path(__file__).resolve().parent.parent / "domains" / "kitchen" / "catalog.yaml"
 

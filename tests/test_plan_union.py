@@ -19,7 +19,7 @@ from vbp_asp.task.model import GroundAction, Task
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.options import PlanOptions
 from vbp_asp.vbp.planner import plan_task
-from vbp_asp.vbp.views import parse_views
+from vbp_asp.vbp.viewsfile import parse_views
 
 #: Rooms on a ring and a robot that carries parcels: many equal-cost routes.
 RING = """

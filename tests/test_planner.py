@@ -10,7 +10,7 @@ from vbp_asp.solver.outcome import Status
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.options import PlanOptions, expand_modes
 from vbp_asp.vbp.planner import plan_task
-from vbp_asp.vbp.views import parse_views
+from vbp_asp.vbp.viewsfile import parse_views
 
 # Two heaters: view 1 (no device predicates) prefers the cheap one, which can
 # never be switched on -- MODIFY pins it, so view 2 has no plan: the strict chain

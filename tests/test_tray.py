@@ -16,7 +16,7 @@ from vbp_asp.vbp.catalog import load_catalog
 from vbp_asp.vbp.derive import derive_views
 from vbp_asp.vbp.options import PlanOptions
 from vbp_asp.vbp.planner import plan_task
-from vbp_asp.vbp.views import load_views
+from vbp_asp.vbp.viewsfile import load_views
 
 TRAY = Path(__file__).resolve().parents[1] / "domains" / "tray"
 CATALOG = load_catalog(TRAY / "catalog.yaml")

@@ -10,7 +10,8 @@ import pytest
 from vbp_asp.errors import InputFileError, ViewsError
 from vbp_asp.pddl.loader import parse_task
 from vbp_asp.task.model import Task
-from vbp_asp.vbp.views import View, load_views, parse_views, single_view
+from vbp_asp.vbp.views import View, single_view
+from vbp_asp.vbp.viewsfile import load_views, parse_views
 
 PREDICATES = ("present", "hot", "cold", "inside", "open", "on")
 

@@ -27,7 +27,7 @@ __version__ = "0.1.0"
 _PUBLIC = {
     "plan": "vbp_asp.api",
     "load_task": "vbp_asp.pddl.loader",
-    "load_views": "vbp_asp.vbp.views",
+    "load_views": "vbp_asp.vbp.viewsfile",
     "derive_views": "vbp_asp.vbp.derive",
     "PlanResult": "vbp_asp.vbp.result",
     "Status": "vbp_asp.solver.outcome",

@@ -2,7 +2,9 @@
 
 Each ``run_*`` takes the parsed arguments and returns the exit code. Results go
 to stdout, progress and messages to stderr; output files are written
-atomically.
+atomically. What only one command needs (the catalog and YAML, the explanation
+of an unsolvable task, the pins file, clingo's answers) is imported by that
+command, so that ``plan`` starts without it.
 """
 
 from __future__ import annotations
@@ -14,17 +16,15 @@ import sys
 import time
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from vbp_asp.asp.arguments import check_clingo_arguments
 from vbp_asp.cli.deadline import hard_deadline, run_limit
-from vbp_asp.cli.explain import explanation_json
 from vbp_asp.cli.heartbeat import Heartbeat
 from vbp_asp.cli import exitcodes
 from vbp_asp.cli.report import clingo_stats_line, result_json, table, view_progress
 from vbp_asp.errors import OptionError, SourcePos
 from vbp_asp.files import display_name, read_text, write_atomic
-from vbp_asp.pddl.answer import plan_of_answer
 from vbp_asp.pddl.loader import load_domain, load_task
 from vbp_asp.pddl.planfile import format_plan, parse_plan_positions
 from vbp_asp.solver.options import SolverOptions
@@ -32,14 +32,15 @@ from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
 from vbp_asp.solver.prepare import ADL_NOTE
 from vbp_asp.solver.solve import solve
 from vbp_asp.task.validate import validate_plan
-from vbp_asp.vbp.catalog import Catalog, CatalogRun, export_file_name, load_catalog, run_catalog
-from vbp_asp.vbp.pinfile import offer_to_json, read_offer
 from vbp_asp.vbp.options import PlanOptions, expand_modes
 from vbp_asp.vbp.planner import plan_task
 from vbp_asp.vbp.program import ViewProgram, view_program
 from vbp_asp.vbp.result import PlanResult, ViewResult
 from vbp_asp.vbp.derive import Hierarchy, derive_hierarchy, hierarchy_yaml, resolve_views
 from vbp_asp.vbp.views import ViewSpec
+
+if TYPE_CHECKING:
+    from vbp_asp.vbp.catalog import Catalog, CatalogRun
 
 
 def _plan_options(args: argparse.Namespace) -> PlanOptions:
@@ -58,6 +59,8 @@ def _keep_programs(keep: Path, programs: list[tuple[ViewProgram, ViewResult]],
     """``--keep-programs``: ``view-N.lp`` and ``view-N.pins.json`` for each view of
     the chain that gave the result; the views the recovering chain solved besides
     (earlier alternatives) as ``attempt-I-view-N``, I their place among all attempts."""
+    from vbp_asp.vbp.pinfile import offer_to_json
+
     final = {id(record) for record in result.views}
     for number, (program, record) in enumerate(programs, start=1):
         name = (f"view-{program.index}" if id(record) in final
@@ -156,6 +159,8 @@ def run_plan(args: argparse.Namespace) -> int:
             left = (run_limit(args.timeout, real_process=True) if not args.in_process
                     else None if args.timeout is None
                     else args.timeout - (time.monotonic() - started))
+            from vbp_asp.cli.explain import explanation_json
+
             explanation = explanation_json(task, left, options.solver, views)
         deadline.finish()
     return _answer(args, result, derived, views, explanation, programs)
@@ -215,6 +220,9 @@ def _answer(args: argparse.Namespace, result: PlanResult, derived: dict[str, Any
 
 def run_catalog_command(args: argparse.Namespace) -> int:
     """``vbp-asp catalog``: run (or ``--export``) every goal of a catalog."""
+    from vbp_asp.cli.explain import explanation_json
+    from vbp_asp.vbp.catalog import export_file_name, load_catalog, run_catalog
+
     catalog = load_catalog(args.catalog)
     if args.export and args.report:
         raise OptionError("--report writes the reports of a run; --export does not plan")
@@ -275,6 +283,7 @@ def _report_goal(out: Path, catalog: Catalog, run: CatalogRun, pages: list[dict[
     """``catalog --report DIR``: the goal's page, and the index of the pages so far
     (rewritten after each goal, so a stopped run leaves a working index)."""
     from vbp_asp.cli.html_report import index_html, report_file_name, write_report
+    from vbp_asp.vbp.catalog import export_file_name
 
     entry, result = run.entry, run.result
     out.mkdir(parents=True, exist_ok=True)
@@ -318,6 +327,8 @@ def run_views(args: argparse.Namespace) -> int:
 def run_decode(args: argparse.Namespace) -> int:
     """``vbp-asp decode DOMAIN PROBLEM [ANSWER]``: clingo's answer of a compiled
     program (a file, or standard input) as an IPC plan."""
+    from vbp_asp.pddl.answer import plan_of_answer
+
     task = load_task(args.domain, args.problem)
     plan = plan_of_answer(read_text(args.answer), task, display_name(args.answer))
     text = format_plan(plan, task.plan_cost(plan), task.unit_cost)
@@ -330,6 +341,8 @@ def run_decode(args: argparse.Namespace) -> int:
 
 def run_compile(args: argparse.Namespace) -> int:
     """``vbp-asp compile``: one view's self-contained ASP program (clingo pipeline)."""
+    from vbp_asp.vbp.pinfile import read_offer
+
     task = load_task(args.domain, args.problem)
     views, _ = resolve_views(args.views, task)
     mode = expand_modes(args.mode, 1)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import importlib
 import logging
 import os
 import shlex
@@ -176,6 +177,19 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: The module and function behind each command.
+_HANDLERS = {
+    "plan": ("vbp_asp.cli.commands", "run_plan"),
+    "catalog": ("vbp_asp.cli.commands", "run_catalog_command"),
+    "views": ("vbp_asp.cli.commands", "run_views"),
+    "compile": ("vbp_asp.cli.commands", "run_compile"),
+    "decode": ("vbp_asp.cli.commands", "run_decode"),
+    "explain": ("vbp_asp.cli.explain", "run_explain"),
+    "validate": ("vbp_asp.cli.commands", "run_validate"),
+    "encodings": ("vbp_asp.cli.commands", "run_encodings"),
+}
+
+
 def _configure_logging(quiet: bool) -> None:
     handler = logging.StreamHandler(sys.stderr)
     handler.setFormatter(logging.Formatter("%(message)s"))
@@ -247,23 +261,14 @@ def _main(argv: Sequence[str] | None) -> int:
     _configure_logging(args.quiet)
     # In process (tests, embedding) nothing may end the process: see vbp_asp.cli.deadline.
     args.in_process = argv is not None
-    from vbp_asp.cli import commands  # deferred: keeps --help fast
-    from vbp_asp.cli.explain import run_explain
-
-    handlers = {
-        "plan": commands.run_plan,
-        "catalog": commands.run_catalog_command,
-        "views": commands.run_views,
-        "compile": commands.run_compile,
-        "decode": commands.run_decode,
-        "explain": run_explain,
-        "validate": commands.run_validate,
-        "encodings": commands.run_encodings,
-    }
+    # Each command imports its module only when it runs: keeps --help fast and
+    # ``plan`` free of what only ``explain`` needs.
+    module, function = _HANDLERS[args.command]
+    handler = getattr(importlib.import_module(module), function)
     try:
         args.clingo_args = _clingo_args(getattr(args, "clingo", ""))
         with _sigterm_interrupts(), signal_escalation(enabled=not args.in_process):
-            return handlers[args.command](args)
+            return handler(args)
     except UnsupportedFeatureError as exc:
         print(exc.render(), file=sys.stderr)
         return exitcodes.UNSUPPORTED

@@ -117,43 +117,54 @@ class RelaxedPlanHeuristic:
         self._add = [members(problem.actions[i][2]) for i in allowed]
         self._cost = [problem.actions[i][4] for i in allowed]
         self._goal = members(problem.goal)
-        self._by_pre: dict[int, list[int]] = {}
+        # Fluent-indexed lists, not dicts: a state reached by the allowed actions
+        # holds only fluents of the initial state and of their effects.
+        self._size = max([problem.init.bit_length(), problem.goal.bit_length(),
+                          *(max(pre, default=-1) + 1 for pre in self._pre),
+                          *(max(add, default=-1) + 1 for add in self._add)])
+        self._by_pre: list[list[int]] = [[] for _ in range(self._size)]
         for local, pre in enumerate(self._pre):
             for fluent in pre:
-                self._by_pre.setdefault(fluent, []).append(local)
+                self._by_pre[fluent].append(local)
+        self._missing = [len(pre) for pre in self._pre]
         self._free = [local for local, pre in enumerate(self._pre) if not pre]
 
     def __call__(self, state: int) -> tuple[int, int] | None:
-        pre, add, cost = self._pre, self._add, self._cost
+        pre, add, cost, by_pre = self._pre, self._add, self._cost, self._by_pre
         # h_add, counting one per action on top of its cost so that zero-cost
-        # chains still prefer fewer actions; supporter[f]: the action reaching f cheapest.
-        reached: dict[int, int] = {}
-        supporter: dict[int, int] = {}
+        # chains still prefer fewer actions; supporter[f]: the action reaching f
+        # cheapest (-1: none yet); unreached fluents stay at `unreached`.
+        unreached = 1 << 62
+        reached = [unreached] * self._size
+        supporter = [-1] * self._size
         queue = [(0, fluent) for fluent in members(state)]
         for _, fluent in queue:
             reached[fluent] = 0
-        missing = [len(p) for p in pre]
+        missing = self._missing.copy()
         summed = [0] * len(pre)
-
-        def support(local: int, value: int) -> None:
-            for fluent in add[local]:
-                if value < reached.get(fluent, value + 1):
-                    reached[fluent], supporter[fluent] = value, local
-                    heapq.heappush(queue, (value, fluent))
-
+        push = heapq.heappush
         for local in self._free:
-            support(local, cost[local] + 1)
-        done: set[int] = set()
+            value = cost[local] + 1
+            for fluent in add[local]:
+                if value < reached[fluent]:
+                    reached[fluent], supporter[fluent] = value, local
+                    push(queue, (value, fluent))
+        done = bytearray(self._size)
+        pop = heapq.heappop
         while queue:
-            value, fluent = heapq.heappop(queue)
-            if fluent in done or value > reached[fluent]:
+            value, fluent = pop(queue)
+            if done[fluent] or value > reached[fluent]:
                 continue
-            done.add(fluent)
-            for local in self._by_pre.get(fluent, ()):
+            done[fluent] = 1
+            for local in by_pre[fluent]:
                 summed[local] += value
                 missing[local] -= 1
                 if missing[local] == 0:
-                    support(local, summed[local] + cost[local] + 1)
+                    reached_by = summed[local] + cost[local] + 1
+                    for added in add[local]:
+                        if reached_by < reached[added]:
+                            reached[added], supporter[added] = reached_by, local
+                            push(queue, (reached_by, added))
         chosen: set[int] = set()
         open_ = [fluent for fluent in self._goal if not state >> fluent & 1]
         needed = 0
@@ -162,9 +173,9 @@ class RelaxedPlanHeuristic:
             if needed >> fluent & 1 or state >> fluent & 1:
                 continue
             needed |= 1 << fluent
-            if fluent not in supporter:
-                return None
             local = supporter[fluent]
+            if local < 0:
+                return None
             if local not in chosen:
                 chosen.add(local)
                 open_.extend(pre[local])

@@ -9,7 +9,8 @@ view; for a catalog, one result per goal against its expectation.
 
 Modules:
 
-- ``views``: the views file read with positions; ``single_view``;
+- ``views``: ``View`` and ``ViewSpec``; ``single_view``;
+- ``viewsfile``: the views file (YAML) read with positions (imported only to read one);
 - ``filter``: FILTER: the task seen through a predicate set, with the map back;
 - ``modify``: MODIFY: the actions offered to the next view, as pins;
 - ``planner``: the loop over the views (``plan_task``), ``PlanOptions``;

@@ -25,7 +25,8 @@ from vbp_asp.vbp.derive import AUTO, derive_views
 from vbp_asp.vbp.options import PlanOptions, expand_modes
 from vbp_asp.vbp.planner import plan_task
 from vbp_asp.vbp.result import PlanResult
-from vbp_asp.vbp.views import ViewSpec, compose_yaml, load_views
+from vbp_asp.vbp.views import ViewSpec
+from vbp_asp.vbp.viewsfile import compose_yaml, load_views
 
 EXPECTATIONS = ("solvable", "unsolvable")
 _ENTRY_KEYS = {"id", "description", "goal", "combine", "expect"}

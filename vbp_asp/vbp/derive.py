@@ -51,12 +51,10 @@ import textwrap
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
-import yaml
-
 from vbp_asp.task.formula import predicates
 from vbp_asp.task.graph import components as strongly_connected, derived_dependencies
 from vbp_asp.task.model import Action, Task
-from vbp_asp.vbp.views import View, ViewSpec, load_views, single_view
+from vbp_asp.vbp.views import View, ViewSpec, single_view
 
 #: The ``--views`` argument (and catalog ``views:`` value) that asks for derived views.
 AUTO = "auto"
@@ -125,7 +123,7 @@ class Hierarchy:
         return (*views, tuple(names))
 
     def spec(self, task: Task) -> ViewSpec:
-        """The views as :func:`~vbp_asp.vbp.views.load_views` would read them."""
+        """The views as :func:`~vbp_asp.vbp.viewsfile.load_views` would read them."""
         groups = self.groups()
         if not groups:
             return single_view(task)
@@ -149,6 +147,7 @@ def resolve_views(argument: str | None, task: Task) -> tuple[ViewSpec, Hierarchy
     if argument == AUTO:
         hierarchy = derive_hierarchy(task)
         return hierarchy.spec(task), hierarchy
+    from vbp_asp.vbp.viewsfile import load_views  # YAML is imported to read a file only
     return load_views(argument, task), None
 
 
@@ -367,6 +366,8 @@ def _flow(prefix: str, names: Iterable[str]) -> list[str]:
 
 def _scalar(name: str) -> str:
     """``name`` as a YAML scalar that reads back as that string (``on`` is quoted)."""
+    import yaml  # writing a views file; planning without one does not import YAML
+
     plain = name and not name[0] in "!&*-?:,[]{}#|>@`\"'%" and not any(
         c in name for c in ",[]{}#: ")
     return name if plain and yaml.safe_load(name) == name else json.dumps(name)

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from vbp_asp.asp.program_text import program_text
 from vbp_asp.task.model import Nogoods, Pins, Task
 from vbp_asp.vbp.filter import FilterResult, filter_task
 from vbp_asp.vbp.modify import ActionOffer, initial_offer, pins_for_view, restrict_task
@@ -31,6 +30,8 @@ class ViewProgram:
 
     def text(self, horizon: int, mode: str | None = None) -> str:
         """The view's self-contained ASP program at ``horizon`` (the clingo pipeline)."""
+        from vbp_asp.asp.program_text import program_text  # clingo's AST: only to write one
+
         return program_text(self.filtered.task, self.pins, mode or self.mode, horizon,
                             self.nogoods)
 
