@@ -15,7 +15,7 @@ import pytest
 from vbp_asp.bench.checks import flags, kitchen_targets
 from vbp_asp.bench.meta import parse_options
 from vbp_asp.bench.model import Instance, RunRecord, parse_row, read_records, record_row
-from vbp_asp.bench.report import render
+from vbp_asp.bench.report import render, stages_md
 from vbp_asp.bench.run import build_suites, command, plan_runs
 from vbp_asp.bench.run import main as bench_main
 from vbp_asp.bench.runners import (
@@ -200,6 +200,20 @@ def test_profiles_render_per_view() -> None:
         "v1 S: ground 0.012 s, solve 0.500 s, 4321 rules, h 7"
 
 
+def test_the_stages_table_splits_the_whole_process() -> None:
+    """Outside the planner: wall - in-process - Python start - imports; inside:
+    in-process - grounding - solving (summed over the views)."""
+    run = RunRecord(suite="kitchen", instance="4", group="4", scale=0, objects=0,
+                    expect="solvable", reference_opt=None, config="OSO", repetition=0,
+                    status="solved", cost=8, wall_seconds=1.0, inproc_seconds=0.6,
+                    plan_length=8, valid=True, exit_code=0,
+                    profile="v1O=g0.050,s0.050,r10,h1;v2S=g0.050,s0.150,r10,h2")
+    table = stages_md([run], {"startup": {"python": 0.05, "imports": 0.15}})
+    assert "| OSO | 1 | 1.000 | 0.050 | 0.150 | 0.200 | 0.600 | 0.100 | 0.200 | 0.300 |" \
+        in table
+    assert "| 1.000 | - | - | - | 0.600 |" in stages_md([run], {})  # start-up not measured
+
+
 @pytest.mark.parametrize("argv, message", [
     (["--configs", "SX"], "'SX' is neither a mode string"),
     (["--configs", "SSS/greedy"], "unknown variant 'greedy'"),
@@ -327,6 +341,7 @@ def test_smoke_two_kitchen_goals(tmp_path: Path) -> None:
     assert all(r.valid is not False for r in records) and code == 0
     report = (out / "report.md").read_text(encoding="utf-8")
     assert "### Cost (Table II layout)" in report and "| 0+1 |" in report
+    assert "### Where the time goes" in report and "| OSO | 2 |" in report
     assert f"vbp-asp bench {' '.join(argv)}" in report
     assert (out / "problems" / "kitchen" / "0+1.pddl").is_file()
     assert bench_main([*argv, "--report-only"]) == 0

@@ -246,6 +246,33 @@ def load_average() -> str:
         return "unknown"
 
 
+#: Runs behind each start-up median (:func:`startup_seconds`).
+STARTUP_RUNS = 7
+
+
+def startup_seconds() -> dict[str, float]:
+    """Median wall seconds of a bare Python process (``python``) and of the
+    package's command line imported in one beyond that (``imports``), so that the
+    stages table splits the time outside the planner (the planner runs are
+    ``python -m vbp_asp.cli plan ...``)."""
+    import statistics
+    import subprocess
+    import sys
+    import time
+
+    def median(code: str) -> float:
+        times = []
+        for _ in range(STARTUP_RUNS):
+            began = time.perf_counter()
+            subprocess.run([sys.executable, "-c", code], check=True)
+            times.append(time.perf_counter() - began)
+        return statistics.median(times)
+
+    python = median("pass")
+    return {"python": round(python, 4),
+            "imports": round(max(0.0, median("import vbp_asp.cli.commands") - python), 4)}
+
+
 def machine_meta(options: BenchOptions, command: str) -> dict[str, object]:
     """The header facts of a run (stored as ``meta.json`` next to ``runs.csv``)."""
     import clingo
@@ -264,6 +291,7 @@ def machine_meta(options: BenchOptions, command: str) -> dict[str, object]:
                     "system": platform.platform()},
         "versions": versions,
         "load_before": load_average(),
+        "startup": startup_seconds(),
         "limit": options.timeout,
         "repeat": options.repeat,
         "suites": sorted(options.suites),

@@ -10,6 +10,7 @@ repetitions) follow in a second table of the same shape.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from statistics import median
 from typing import Any
 
 from vbp_asp.bench.checks import (
@@ -30,6 +31,7 @@ from vbp_asp.bench.stats import (
     cost_text,
     median_or_none,
     ordered,
+    parse_profile,
     profile_text,
     ratio_text,
     seconds_text,
@@ -207,6 +209,46 @@ def profile_md(cells: Mapping[CellKey, Cell], targets: Sequence[Target],
                                 "per view"], rows)])
 
 
+def stages_md(records: Sequence[RunRecord], meta: Mapping[str, Any], suite: str = "kitchen") -> str:
+    """Where a goal's whole-process time goes, per vbp-asp configuration: medians
+    over the suite's answered runs of the wall time, its parts outside the planner
+    (Python's start and the imports from ``meta["startup"]``, the rest: parsing,
+    the views, the output), and the planner's in-process time split into clingo's
+    grounding and solving (summed over the views) and the rest (FILTER/MODIFY,
+    the analyses, the state-space searches). Medians of parts do not add up to
+    the median of the whole."""
+    startup = meta.get("startup") or {}
+    python, imports = startup.get("python"), startup.get("imports")
+    by_config: dict[str, list[RunRecord]] = {}
+    for r in records:
+        if r.suite == suite and not is_fd(r.config) and r.inproc_seconds is not None \
+                and r.status in ("solved", "solved-optimally", "unsolvable"):
+            by_config.setdefault(r.config, []).append(r)
+    if not by_config:
+        return ""
+    rows = []
+    for config, runs in by_config.items():
+        views = [parse_profile(r.profile) for r in runs]
+        ground = [sum(float(v.get("g", 0)) for v in p) for p in views]
+        solve = [sum(float(v.get("s", 0)) for v in p) for p in views]
+        outside = [r.wall_seconds - (r.inproc_seconds or 0.0) for r in runs]
+        rest_out = None if python is None or imports is None else median(
+            [o - python - imports for o in outside])
+        rest_in = [(r.inproc_seconds or 0.0) - g - s for r, g, s in zip(runs, ground, solve)]
+        rows.append([label(config), len(runs), f"{median([r.wall_seconds for r in runs]):.3f}",
+                     seconds_text(python), seconds_text(imports), seconds_text(rest_out),
+                     f"{median([r.inproc_seconds or 0.0 for r in runs]):.3f}",
+                     f"{median(ground):.3f}", f"{median(solve):.3f}", f"{median(rest_in):.3f}"])
+    return "\n".join([
+        "### Where the time goes (medians, s)", "",
+        "Outside the planner: Python's start and the package's imports (each measured "
+        "alone before the runs), then parsing, the views and the output; inside: "
+        "clingo's grounding and solving summed over the views, and the rest.", "",
+        md_table(["config", "runs", "whole process", "Python start", "imports",
+                  "parse, views, output", "in-process", "grounding", "solving",
+                  "rest in-process"], rows)])
+
+
 def ipc_md(cells: Mapping[CellKey, Cell], configs: Sequence[str]) -> str:
     """Per IPC instance: reference optimum, then ``cost (time)`` per configuration."""
     rows = _rows(cells, "ipc")
@@ -294,6 +336,7 @@ def render(records: Sequence[RunRecord], meta: Mapping[str, Any],
         targets = kitchen_targets(cells, configs)
         targets.append(optimal_cost_target(cells))
         out += ["", "## Kitchen catalog", "", kitchen, "", "### Targets", "", targets_md(targets)]
+        out += ["", stages_md(records, meta)]
         profile = profile_md(cells, targets)
         if profile:
             out += ["", profile]
