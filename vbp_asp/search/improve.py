@@ -137,12 +137,13 @@ class RelaxedPlanHeuristic:
         unreached = 1 << 62
         reached = [unreached] * self._size
         supporter = [-1] * self._size
-        queue = [(0, fluent) for fluent in members(state)]
-        for _, fluent in queue:
+        start = members(state)
+        for fluent in start:
             reached[fluent] = 0
         missing = self._missing.copy()
         summed = [0] * len(pre)
-        push = heapq.heappush
+        queue: list[tuple[int, int]] = []
+        push, pop = heapq.heappush, heapq.heappop
         for local in self._free:
             value = cost[local] + 1
             for fluent in add[local]:
@@ -150,7 +151,18 @@ class RelaxedPlanHeuristic:
                     reached[fluent], supporter[fluent] = value, local
                     push(queue, (value, fluent))
         done = bytearray(self._size)
-        pop = heapq.heappop
+        # The state's fluents first, lowest first, as the queue would yield them (at
+        # 0, below everything an action reaches), then the queue.
+        for fluent in start:
+            done[fluent] = 1
+            for local in by_pre[fluent]:
+                missing[local] -= 1
+                if missing[local] == 0:
+                    reached_by = summed[local] + cost[local] + 1
+                    for added in add[local]:
+                        if reached_by < reached[added]:
+                            reached[added], supporter[added] = reached_by, local
+                            push(queue, (reached_by, added))
         while queue:
             value, fluent = pop(queue)
             if done[fluent] or value > reached[fluent]:

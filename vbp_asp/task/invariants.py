@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import itertools
 import logging
+import weakref
 from collections import deque
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
@@ -355,9 +356,27 @@ def _refinements(task: Task, candidate: _Candidate) -> tuple[list[_Candidate], l
     return batches, singles
 
 
+#: The invariants of the tasks alive, by identity: a view's goal analysis and its
+#: mutex groups ask for those of the same task (kitchen view 1: 30-40 ms each).
+_KNOWN: dict[int, tuple[weakref.ref[Task], tuple[Invariant, ...]]] = {}
+
+
 def synthesize_invariants(task: Task, max_candidates: int = MAX_CANDIDATES) -> tuple[Invariant, ...]:
     """The verified, maximal, non-trivial mutex invariants found for ``task``
-    (none outside STRIPS: the induction reads unconditional effects only)."""
+    (none outside STRIPS: the induction reads unconditional effects only);
+    computed once per task object for the default budget."""
+    if max_candidates != MAX_CANDIDATES:
+        return _synthesize(task, max_candidates)
+    known = _KNOWN.get(id(task))
+    if known is not None and known[0]() is task:
+        return known[1]
+    found = _synthesize(task, max_candidates)
+    key = id(task)
+    _KNOWN[key] = (weakref.ref(task, lambda _: _KNOWN.pop(key, None)), found)
+    return found
+
+
+def _synthesize(task: Task, max_candidates: int) -> tuple[Invariant, ...]:
     if not task.is_strips:
         return ()
     queue: deque[_Candidate] = deque()
