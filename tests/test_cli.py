@@ -449,3 +449,27 @@ def test_the_clingo_pipeline_runs_in_a_shell(lamp) -> None:
                          text=True, timeout=120)
     assert run.returncode == exitcodes.SOLVED, run.stderr
     assert "plan valid" in run.stdout
+
+
+def test_the_real_command_line_flushes_all_its_output_before_it_ends(lamp, tmp_path) -> None:
+    """The process ends without the interpreter's teardown (``os._exit``): a short
+    plan and a program of a few hundred kilobytes written to a pipe still arrive
+    whole (the program the same as written to a file), with exit code 0; a bad
+    file still gives 30."""
+    domain, problem = lamp()
+    buffered = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    plan = subprocess.run([sys.executable, "-m", "vbp_asp", "plan", domain, problem, "-q"],
+                          capture_output=True, text=True, timeout=120, env=buffered)
+    assert plan.returncode == 0 and plan.stdout.startswith("(switch_on a)\n(heat a)\n"), plan
+    kitchen = ROOT / "domains" / "kitchen"
+    command = [sys.executable, "-m", "vbp_asp", "compile", str(kitchen / "domain.pddl"),
+               str(kitchen / "scene.pddl"), "--horizon", "3", "-q"]
+    piped = subprocess.run(command, capture_output=True, timeout=120, env=buffered)
+    written = subprocess.run([*command, "-o", str(tmp_path / "view.lp")], capture_output=True,
+                             timeout=120)
+    assert piped.returncode == written.returncode == 0, piped.stderr
+    assert len(piped.stdout) > 100_000
+    assert piped.stdout == (tmp_path / "view.lp").read_bytes()
+    bad = subprocess.run([*command[:4], str(tmp_path / "none.pddl"), *command[5:]],
+                         capture_output=True, text=True, timeout=120)
+    assert bad.returncode == exitcodes.INPUT_ERROR and "none.pddl:1:1: error" in bad.stderr

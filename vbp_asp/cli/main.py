@@ -223,16 +223,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the console script; returns the exit code.
 
     ``argv`` None means the real command line (console script, ``python -m``):
-    after an interruption the process then ends at once with exit code 20,
-    since a clingo search thread may still be running and would make a normal
-    interpreter shutdown abort.
+    the process then ends at once, its output flushed, without the
+    interpreter's teardown -- which frees every object and module one by one
+    (~30 ms after a kitchen goal) and, after an interruption (exit code 20),
+    would abort while a clingo search thread still runs. Every file the
+    command writes is closed by then; a forked prover is reaped where it ends.
     """
     code = _main(argv)
-    if argv is None and code == _INTERRUPTED:
-        sys.stdout.flush()
-        sys.stderr.flush()
-        os._exit(exitcodes.TIMEOUT)
-    return exitcodes.TIMEOUT if code == _INTERRUPTED else code
+    code = exitcodes.TIMEOUT if code == _INTERRUPTED else code
+    if argv is None:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):  # a closed pipe or stream: nothing to flush to
+                pass
+        os._exit(code)
+    return code
 
 
 def _bench(argv: list[str]) -> int:
