@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import heapq
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 
 from vbp_asp.search.best_first import Halt, Step, best_first
 from vbp_asp.search.problem import SearchProblem
@@ -151,22 +151,19 @@ class RelaxedPlanHeuristic:
                     reached[fluent], supporter[fluent] = value, local
                     push(queue, (value, fluent))
         done = bytearray(self._size)
-        # The state's fluents first, lowest first, as the queue would yield them (at
-        # 0, below everything an action reaches), then the queue.
-        for fluent in start:
-            done[fluent] = 1
-            for local in by_pre[fluent]:
-                missing[local] -= 1
-                if missing[local] == 0:
-                    reached_by = summed[local] + cost[local] + 1
-                    for added in add[local]:
-                        if reached_by < reached[added]:
-                            reached[added], supporter[added] = reached_by, local
-                            push(queue, (reached_by, added))
-        while queue:
-            value, fluent = pop(queue)
-            if done[fluent] or value > reached[fluent]:
-                continue
+
+        def settled() -> Iterator[tuple[int, int]]:
+            """The fluents in the order of their final h_add value: the state's first,
+            lowest first, as the queue would give them (at 0, below anything an action
+            reaches), then the queue's."""
+            for fluent in start:
+                yield 0, fluent
+            while queue:
+                value, fluent = pop(queue)
+                if not done[fluent] and value <= reached[fluent]:
+                    yield value, fluent
+
+        for value, fluent in settled():
             done[fluent] = 1
             for local in by_pre[fluent]:
                 summed[local] += value
