@@ -14,6 +14,10 @@ import importlib.metadata
 import os
 import platform
 import shlex
+import statistics
+import subprocess
+import sys
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -255,10 +259,6 @@ def startup_seconds() -> dict[str, float]:
     package's command line imported in one beyond that (``imports``), so that the
     stages table splits the time outside the planner (the planner runs are
     ``python -m vbp_asp.cli plan ...``)."""
-    import statistics
-    import subprocess
-    import sys
-    import time
 
     def median(code: str) -> float:
         times = []
