@@ -30,6 +30,7 @@ satisfies the invariant. Anything the check cannot decide counts as a failure.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import logging
 import weakref
@@ -123,6 +124,7 @@ def _canonical(parts: Iterable[tuple[str, _Pattern]]) -> _Candidate:
     return tuple((pred, tuple(rename.get(p, -1) for p in pattern)) for pred, pattern in ordered)
 
 
+@functools.lru_cache(maxsize=4096)
 def _param_positions(pattern: _Pattern) -> tuple[int, ...]:
     """Argument position of each parameter 0..k-1."""
     positions = {p: i for i, p in enumerate(pattern) if p >= 0}
@@ -160,24 +162,35 @@ def _embeds(small: _Candidate, big: _Candidate) -> bool:
 # -- verification ---------------------------------------------------------------
 
 
-def _init_args(task: Task) -> dict[str, list[tuple[str, ...]]]:
-    """The argument tuples of the initial atoms, per predicate."""
-    by_predicate: dict[str, list[tuple[str, ...]]] = {}
-    for atom in task.init:
-        by_predicate.setdefault(atom.predicate, []).append(atom.args)
-    return by_predicate
+class _InitThetas:
+    """The parameter instantiations of the initial atoms of one predicate under
+    one pattern's positions, computed once per (predicate, positions) of a task."""
+
+    def __init__(self, task: Task) -> None:
+        self._args: dict[str, list[tuple[str, ...]]] = {}
+        for atom in task.init:
+            self._args.setdefault(atom.predicate, []).append(atom.args)
+        self._known: dict[tuple[str, tuple[int, ...]], list[tuple[str, ...]]] = {}
+
+    def __call__(self, predicate: str, positions: tuple[int, ...]) -> list[tuple[str, ...]]:
+        key = (predicate, positions)
+        thetas = self._known.get(key)
+        if thetas is None:
+            thetas = self._known[key] = [tuple(args[i] for i in positions)
+                                         for args in self._args.get(predicate, ())]
+        return thetas
 
 
-def _init_ok(init_args: dict[str, list[tuple[str, ...]]], candidate: _Candidate) -> bool:
+def _init_ok(thetas: _InitThetas, candidate: _Candidate) -> bool:
     """No two initial atoms of the candidate share a parameter instantiation."""
-    seen: set[tuple[object, ...]] = set()
+    seen: set[tuple[str, ...]] = set()
+    counted = 0
     for pred, pattern in candidate:
-        positions = _param_positions(pattern)
-        for args in init_args.get(pred, ()):
-            theta = tuple(args[i] for i in positions)
-            if theta in seen:
-                return False
-            seen.add(theta)
+        found = thetas(pred, _param_positions(pattern))
+        seen.update(found)
+        counted += len(found)
+        if len(seen) < counted:
+            return False
     return True
 
 
@@ -392,12 +405,12 @@ def _synthesize(task: Task, max_candidates: int) -> tuple[Invariant, ...]:
     # that has all of its predicates (a cheap test before _embeds).
     verified_preds: list[frozenset[str]] = []
     examined = 0
-    init_args = _init_args(task)
+    init_thetas = _InitThetas(task)
     while queue and examined < max_candidates:
         candidate = queue.popleft()
         preds = frozenset(pred for pred, _ in candidate)
         if any(preds <= vp and _embeds(candidate, v) for v, vp in zip(verified, verified_preds)) \
-                or not _init_ok(init_args, candidate):
+                or not _init_ok(init_thetas, candidate):
             continue
         examined += 1
         trivial = len(candidate) == 1 and -1 not in candidate[0][1]
