@@ -35,7 +35,7 @@ import itertools
 import logging
 import weakref
 from collections import deque
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
 from vbp_asp.task.model import Action, Atom, Task, is_variable
@@ -58,6 +58,8 @@ MAX_PARTITIONS = 5000
 # by first occurrence.
 _Pattern = tuple[int, ...]
 _Candidate = tuple[tuple[str, _Pattern], ...]
+#: (predicate, parameter positions) -> the initial atoms' instantiations there.
+_Thetas = Callable[[str, tuple[int, ...]], list[tuple[str, ...]]]
 
 
 @dataclass(frozen=True, order=True)
@@ -162,26 +164,22 @@ def _embeds(small: _Candidate, big: _Candidate) -> bool:
 # -- verification ---------------------------------------------------------------
 
 
-class _InitThetas:
-    """The parameter instantiations of the initial atoms of one predicate under
-    one pattern's positions, computed once per (predicate, positions) of a task."""
+def _init_thetas(task: Task) -> _Thetas:
+    """The instantiations of a predicate's initial atoms, once per (predicate, positions)."""
+    args: dict[str, list[tuple[str, ...]]] = {}
+    for atom in task.init:
+        args.setdefault(atom.predicate, []).append(atom.args)
+    known: dict[tuple[str, tuple[int, ...]], list[tuple[str, ...]]] = {}
 
-    def __init__(self, task: Task) -> None:
-        self._args: dict[str, list[tuple[str, ...]]] = {}
-        for atom in task.init:
-            self._args.setdefault(atom.predicate, []).append(atom.args)
-        self._known: dict[tuple[str, tuple[int, ...]], list[tuple[str, ...]]] = {}
-
-    def __call__(self, predicate: str, positions: tuple[int, ...]) -> list[tuple[str, ...]]:
-        key = (predicate, positions)
-        thetas = self._known.get(key)
-        if thetas is None:
-            thetas = self._known[key] = [tuple(args[i] for i in positions)
-                                         for args in self._args.get(predicate, ())]
-        return thetas
+    def thetas(predicate: str, positions: tuple[int, ...]) -> list[tuple[str, ...]]:
+        if (predicate, positions) not in known:
+            known[predicate, positions] = [tuple(a[i] for i in positions)
+                                           for a in args.get(predicate, ())]
+        return known[predicate, positions]
+    return thetas
 
 
-def _init_ok(thetas: _InitThetas, candidate: _Candidate) -> bool:
+def _init_ok(thetas: _Thetas, candidate: _Candidate) -> bool:
     """No two initial atoms of the candidate share a parameter instantiation."""
     seen: set[tuple[str, ...]] = set()
     counted = 0
@@ -200,10 +198,8 @@ def _partitions(task: Task, action: Action, terms: list[str]) -> Iterator[dict[s
     None when there are more than MAX_PARTITIONS (the caller then gives up).
     """
     types = {p.name: p.types for p in action.parameters}
-    domain = {
-        t: frozenset(task.objects_of(types[t])) if is_variable(t) and t in types else frozenset({t})
-        for t in terms
-    }
+    domain = {t: frozenset(task.objects_of(types[t])) if is_variable(t) and t in types
+              else frozenset({t}) for t in terms}
     must_differ: set[frozenset[str]] = set()
     parent = {t: t for t in terms}
 
@@ -273,15 +269,8 @@ def _action_ok(task: Task, candidate: _Candidate, action: Action) -> bool:
     )
 
 
-def _ok_under(
-    candidate: _Candidate,
-    patterns: dict[str, _Pattern],
-    block: dict[str, int],
-    adds: list[Atom],
-    dels: list[Atom],
-    pre_pos: list[Atom],
-    pre_neg: list[Atom],
-) -> bool:
+def _ok_under(candidate: _Candidate, patterns: dict[str, _Pattern], block: dict[str, int],
+              adds: list[Atom], dels: list[Atom], pre_pos: list[Atom], pre_neg: list[Atom]) -> bool:
     """Condition (b) for one partition of the action's terms (ground atoms exactly)."""
 
     def image(atom: Atom) -> tuple[str, tuple[int, ...]]:
@@ -369,8 +358,7 @@ def _refinements(task: Task, candidate: _Candidate) -> tuple[list[_Candidate], l
     return batches, singles
 
 
-#: The invariants of the tasks alive, by identity: a view's goal analysis and its
-#: mutex groups ask for those of the same task (kitchen view 1: 30-40 ms each).
+#: Invariants of live tasks by identity (a view's goal analysis and mutex groups share them).
 _KNOWN: dict[int, tuple[weakref.ref[Task], tuple[Invariant, ...]]] = {}
 
 
@@ -380,11 +368,11 @@ def synthesize_invariants(task: Task, max_candidates: int = MAX_CANDIDATES) -> t
     computed once per task object for the default budget."""
     if max_candidates != MAX_CANDIDATES:
         return _synthesize(task, max_candidates)
-    known = _KNOWN.get(id(task))
+    key = id(task)
+    known = _KNOWN.get(key)
     if known is not None and known[0]() is task:
         return known[1]
     found = _synthesize(task, max_candidates)
-    key = id(task)
     _KNOWN[key] = (weakref.ref(task, lambda _: _KNOWN.pop(key, None)), found)
     return found
 
@@ -405,7 +393,7 @@ def _synthesize(task: Task, max_candidates: int) -> tuple[Invariant, ...]:
     # that has all of its predicates (a cheap test before _embeds).
     verified_preds: list[frozenset[str]] = []
     examined = 0
-    init_thetas = _InitThetas(task)
+    init_thetas = _init_thetas(task)
     while queue and examined < max_candidates:
         candidate = queue.popleft()
         preds = frozenset(pred for pred, _ in candidate)
