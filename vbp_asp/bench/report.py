@@ -231,13 +231,14 @@ def stages_md(records: Sequence[RunRecord], meta: Mapping[str, Any], suite: str 
         views = [parse_profile(r.profile) for r in runs]
         ground = [sum(float(v.get("g", 0)) for v in p) for p in views]
         solve = [sum(float(v.get("s", 0)) for v in p) for p in views]
-        outside = [r.wall_seconds - (r.inproc_seconds or 0.0) for r in runs]
+        inproc = [r.inproc_seconds for r in runs if r.inproc_seconds is not None]
+        outside = [r.wall_seconds - t for r, t in zip(runs, inproc)]
         rest_out = None if python is None or imports is None else median(
             [o - python - imports for o in outside])
-        rest_in = [(r.inproc_seconds or 0.0) - g - s for r, g, s in zip(runs, ground, solve)]
+        rest_in = [t - g - s for t, g, s in zip(inproc, ground, solve)]
         rows.append([label(config), len(runs), f"{median([r.wall_seconds for r in runs]):.3f}",
                      seconds_text(python), seconds_text(imports), seconds_text(rest_out),
-                     f"{median([r.inproc_seconds or 0.0 for r in runs]):.3f}",
+                     f"{median(inproc):.3f}",
                      f"{median(ground):.3f}", f"{median(solve):.3f}", f"{median(rest_in):.3f}"])
     return "\n".join([
         "### Where the time goes (medians, s)", "",
