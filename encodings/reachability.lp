@@ -1,4 +1,4 @@
-% reachability.lp -- program part `base`: delete-relaxed reachability and the initial state.
+% reachability.lp -- program part `base`: delete-relaxed reachability.
 %
 % Reads:  (facts and schema rules written by vbp_asp/compiler.py)
 %   init(F)    fluent atom F is true in the initial state
@@ -9,7 +9,7 @@
 %   reach(F)   F is true in some delete-relaxed reachable state; the schema rules
 %              for poss/1 read it, so the grounder computes the relaxed fixpoint
 %              (positive and stratified) and grounds only reachable actions
-%   holds(F,0) F is true at time step 0
+% (The state at step 0 is initial.lp's, or chunk.lp's for the goal agenda.)
 % Declares every predicate the compiler may leave without rules, so that tasks
 % without e.g. negative preconditions or function values ground without warnings.
 
@@ -19,5 +19,3 @@
 #defined inactive/1.
 
 reach(F) :- init(F).
-
-holds(F,0) :- init(F).

@@ -225,11 +225,11 @@ def test_names_are_quoted_safely_and_variables_are_distinct() -> None:
 
 def test_encoding_files_per_mode() -> None:
     assert [p.name for p in encoding_files("O")] == [
-        "reachability.lp", "relevance.lp", "transition.lp", "sequential.lp",
+        "reachability.lp", "initial.lp", "relevance.lp", "transition.lp", "sequential.lp",
         "sequential_order.lp", "goal_count.lp", "landmarks.lp", "mutex.lp", "nogoods.lp",
         "goal.lp"]
     assert "exists_step.lp" in [p.name for p in encoding_files("s")]
-    assert all(p.is_file() for mode in "OS" for p in encoding_files(mode))
+    assert all(p.is_file() for mode in "OSZA" for p in encoding_files(mode))
     with pytest.raises(ValueError):
         encoding_files("X")
 

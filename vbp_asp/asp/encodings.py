@@ -30,14 +30,16 @@ def encoding_path(name: str) -> Path:
 
 #: Encoding files per mode letter, in load order (all under ``encodings/``).
 _ENCODINGS: Mapping[str, tuple[str, ...]] = {
-    "O": ("reachability.lp", "relevance.lp", "transition.lp", "sequential.lp",
+    "O": ("reachability.lp", "initial.lp", "relevance.lp", "transition.lp", "sequential.lp",
           "sequential_order.lp", "goal_count.lp", "landmarks.lp", "mutex.lp", "nogoods.lp",
           "goal.lp"),
-    "S": ("reachability.lp", "relevance.lp", "exists_step.lp", "mutex.lp", "nogoods.lp",
-          "goal.lp"),
-    # Not a planning mode: mode O's relaxation for proofs with zero-cost actions
-    # (without the nogoods it is a relaxation still, so its proofs hold under them).
-    "Z": ("reachability.lp", "relevance.lp", "zero_relaxed.lp", "mutex.lp"),
+    "S": ("reachability.lp", "initial.lp", "relevance.lp", "exists_step.lp", "mutex.lp",
+          "nogoods.lp", "goal.lp"),
+    # Not planning modes: mode O's relaxation for proofs with zero-cost actions
+    # (without the nogoods it is a relaxation still, so its proofs hold under them),
+    # and the chunks of mode S's goal agenda (vbp_asp/solver/agenda.py).
+    "Z": ("reachability.lp", "initial.lp", "relevance.lp", "zero_relaxed.lp", "mutex.lp"),
+    "A": ("reachability.lp", "relevance.lp", "exists_step.lp", "mutex.lp", "chunk.lp"),
 }
 
 #: The encodings that choose only the representative of a group of interchangeable
@@ -57,10 +59,10 @@ DECIDING_GOAL_DIRECTED = frozenset({"exists_step.lp", "exists_step_adl.lp"})
 #: of independent actions, the mutexes (there are no verified invariants) and the
 #: zero-cost relaxation (mode O proves with horizons alone there).
 _ADL_ENCODINGS: Mapping[str, tuple[str, ...]] = {
-    "O": ("reachability.lp", "relevance.lp", "adl.lp", "transition.lp", "conditional.lp",
-          "sequential.lp", "nogoods.lp", "goal.lp"),
-    "S": ("reachability.lp", "relevance.lp", "adl.lp", "exists_step_adl.lp", "nogoods.lp",
-          "goal.lp"),
+    "O": ("reachability.lp", "initial.lp", "relevance.lp", "adl.lp", "transition.lp",
+          "conditional.lp", "sequential.lp", "nogoods.lp", "goal.lp"),
+    "S": ("reachability.lp", "initial.lp", "relevance.lp", "adl.lp", "exists_step_adl.lp",
+          "nogoods.lp", "goal.lp"),
 }
 
 

@@ -58,7 +58,9 @@ class HorizonSession:
                  mutexes: Mutexes | None = None) -> None:
         """``stats`` collects times and shots; with ``size_stats`` also the horizon
         and the ground program size (off for side sessions sharing ``stats``);
-        ``mutexes``: the task's, shared with its other sessions (default: its own)."""
+        ``mutexes``: the task's, shared with its other sessions (default: its own).
+        With ``chunk.lp`` (the goal agenda's chunks want goals of their own) clasp
+        decides alone."""
         self._ctl = clingo.Control(list(arguments), logger=_log_clingo, message_limit=20)
         self._stats = stats
         self._size_stats = size_stats
@@ -72,9 +74,11 @@ class HorizonSession:
         self.mutexes = Mutexes(compiled.task) if mutexes is None else mutexes
         self._irrelevant_rules = compiled.irrelevant_rules  # grounded when first asked
         self._goal_directed: GoalDirected | None = None  # registered in ground_base
-        self._deciding = any(path.name in DECIDING_GOAL_DIRECTED for path in encodings)
+        names = {path.name for path in encodings}
+        self._deciding = bool(names & DECIDING_GOAL_DIRECTED) and "chunk.lp" not in names
         self._grouping = any(path.name in CHOOSING_REPRESENTATIVES for path in encodings)
         self._numbered = any(path.name in READING_AIDS for path in encodings)
+        self._switched: dict[str, set[int]] = {}  # restart's externals that are true
         #: Asked while a shot runs; True interrupts it (mode O: another prover finished).
         self.stop_when: Callable[[], bool] | None = None
         with shielded():
@@ -115,6 +119,18 @@ class HorizonSession:
         (:mod:`vbp_asp.asp.goal_directed`; mode S sessions only)."""
         if self._goal_directed is not None:
             self._goal_directed.active = on
+
+    def restart(self, state: Iterable[int], goal: Iterable[int], ngoal: Iterable[int]) -> None:
+        """From the next solve on, start in ``state`` and reach ``goal``, avoid
+        ``ngoal`` (fluent numbers of the ground task; ``chunk.lp`` sessions only)."""
+        assert self.base is not None, "ground_base first"
+        fluents = self.base.fluents
+        for name, chosen in (("start", set(state)), ("wanted", set(goal)),
+                             ("unwanted", set(ngoal))):
+            before = self._switched.get(name, set())
+            for f in chosen ^ before:  # externals are false until switched on
+                self._ctl.assign_external(Function(name, [fluents[f]]), f in chosen)
+            self._switched[name] = chosen
 
     def switch_ordering_on(self) -> None:
         """Break the ordering symmetry of independent neighbours (``order_on``)."""

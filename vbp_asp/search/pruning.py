@@ -45,6 +45,18 @@ class SuccessorIndex:
         return found
 
 
+def bit_set(indices: list[int]) -> int:
+    """The bit set of ``indices``, built in one pass: OR-ing one bit at a time
+    into a growing set copies it each time, which is quadratic over tens of
+    thousands of actions (0.25 s of a 47 000-action task)."""
+    if not indices:
+        return 0
+    buffer = bytearray((max(indices) >> 3) + 1)
+    for index in indices:
+        buffer[index >> 3] |= 1 << (index & 7)
+    return int.from_bytes(buffer, "little")
+
+
 def members(mask: int) -> list[int]:
     """The indices of the set bits of ``mask``, lowest first."""
     found = []
@@ -90,16 +102,15 @@ class StubbornSets:
                      problem.init.bit_length()]
                     + [max(p.bit_length(), q.bit_length(), a.bit_length(), d.bit_length())
                        for p, q, a, d, _ in problem.actions])
-        self._adders = [0] * width    # fluent -> actions adding it
-        self._deleters = [0] * width  # fluent -> actions deleting it
-        self._needers = [0] * width   # fluent -> actions with it as a precondition
-        self._forbidders = [0] * width  # fluent -> actions with it as a negative precondition
+        # fluent -> the actions adding it, deleting it, with it as a precondition, with
+        # it as a negative one: each as a bit set of action indices
+        filed: tuple[list[list[int]], ...] = tuple([[] for _ in range(width)] for _ in range(4))
         for index, (pre, npre, add, delete, _) in enumerate(problem.actions):
-            bit = 1 << index
-            for table, mask in ((self._adders, add), (self._deleters, delete),
-                                (self._needers, pre), (self._forbidders, npre)):
+            for table, mask in zip(filed, (add, delete, pre, npre)):
                 for fluent in members(mask):
-                    table[fluent] |= bit
+                    table[fluent].append(index)
+        self._adders, self._deleters, self._needers, self._forbidders = (
+            [bit_set(indices) for indices in table] for table in filed)
         self._interference: dict[int, int] = {}
         self._seen = self._kept = self._states = 0
 

@@ -13,6 +13,7 @@ Modules:
 - ``solve``: the entry, ``solve(task, mode)``: preparation, strategy, post-steps;
 - ``prepare``: compile, ground ``base``, the delete-relaxed analysis: a ``Prepared`` task;
 - ``satisficing``: mode S: state-space search on small tasks, else clingo exists-step;
+- ``agenda``: mode S where the whole goal stalls: the goal a literal at a time, in chunks;
 - ``optimal``: mode O: the state-space prover beside clingo's horizon proof;
 - ``incumbent``: mode O's best plan, its bounds and the proof texts;
 - ``portfolio``: mode O's two clingo Controls taking turns, the ordering switch;

@@ -22,6 +22,13 @@ cheaper plan over the actions on the objects of the plan and the goal within a
 budget of evaluated states (:mod:`vbp_asp.search.improve`), which clingo's
 horizons reach too late (kitchen 0+3, view 2: 18 -> 16).
 
+Where the first-plan search over the whole goal stalls (AGENDA_AFTER
+conflicts without a plan), the goal agenda (:mod:`vbp_asp.solver.agenda`)
+reaches the goal a literal at a time, each chunk a short plan of clingo's; the
+search then goes on for as many conflicts again for a cheaper plan than the
+agenda's, which is kept if none appears (generated blocksworld tasks of 25-40
+blocks: solved in 1-8 s, none before in 30 s).
+
 Every budget that decides which plan comes out is counted in work (clasp's
 conflicts, evaluated states), so a slow or loaded machine gets the same plan;
 only the caller's time limit is in seconds.
@@ -34,6 +41,8 @@ first plan 3-10x faster; on the IPC regression set it is as fast or faster.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from vbp_asp.asp.session import HorizonSession
 from vbp_asp.asp.shots import Model, ShotStatus
 from vbp_asp.search.astar import astar
@@ -43,12 +52,16 @@ from vbp_asp.search.problem import (
     SearchStatus,
     unsolvable_reason,
 )
+from vbp_asp.solver.agenda import agenda_plan
 from vbp_asp.solver.outcome import SolveOutcome, Status, Verdict, capped, timed_out
 from vbp_asp.solver.prepare import Prepared, small_task_budget
 from vbp_asp.solver.progress import Clock, Emit
 from vbp_asp.task.elimination import eliminate_actions
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import Nogoods, Task, escapes
+
+#: A plan along the goal agenda, or None (:func:`vbp_asp.solver.agenda.agenda_plan`).
+Agenda = Callable[[], "Model | None"]
 
 #: Conflicts per horizon in the first round (about 0.25 s of clasp on the
 #: kitchen's views); growth per round; share of the i-th open horizon
@@ -58,6 +71,10 @@ FIRST_SLICE = 2_500
 SLICE_GROWTH = 1.5
 GAMMA = 0.6
 MAX_OPEN = 5
+#: Conflicts of the first-plan search after which the goal agenda is tried (once);
+#: the kitchen's views settle in fewer, and on a program of 400 000 rules (generated
+#: blocksworld-25) these are already 5-8 s of clasp.
+AGENDA_AFTER = 2_000
 #: Cost improvement stops after this many exhausted horizons without a cheaper plan.
 STALE_HORIZONS = 2
 #: Improvement conflicts: the most of IMPROVE_FACTOR x the conflicts to the first
@@ -81,7 +98,8 @@ def solve_s(prepared: Prepared) -> Verdict:
     prepared.session.add_mutexes()
     outcome = solve_satisficing(prepared.task, prepared.session, prepared.clock,
                                 options.max_horizon, options.s_improve_conflicts, prepared.emit,
-                                (prepared.ground, prepared.problem), prepared.compiled.nogoods)
+                                (prepared.ground, prepared.problem), prepared.compiled.nogoods,
+                                lambda: agenda_plan(prepared))
     return Verdict(outcome, minimal=False)
 
 
@@ -118,15 +136,21 @@ def settled_small(session: HorizonSession, ground: GroundTask, problem: SearchPr
 def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_horizon: int,
                       improve_conflicts: int, emit: Emit,
                       searched: tuple[GroundTask, SearchProblem] | None = None,
-                      nogoods: Nogoods = ()) -> SolveOutcome:
+                      nogoods: Nogoods = (), agenda: Agenda | None = None) -> SolveOutcome:
     """Mode S on a session whose ``base`` is grounded (see the module docstring);
     with ``searched`` (the session's ground task and its search form) the plan
     is finally improved on the object-restricted task
     (:mod:`vbp_asp.search.improve`); every plan escapes the ``nogoods`` the
-    session's program holds."""
-    first = _first_plan(session, clock, max_horizon, emit)
+    session's program holds; ``agenda`` gives a plan along the goal agenda
+    (:mod:`vbp_asp.solver.agenda`) once the first plan takes AGENDA_AFTER conflicts."""
+    first = _first_plan(session, clock, max_horizon, emit, agenda)
     if isinstance(first, SolveOutcome):
         return first
+    if first[0] is None:  # the goal agenda's plan: no horizon holds it
+        best = polished(task, first[1], nogoods)
+        emit("plan", len(best.plan), best.cost)
+        return _improved(task, searched, best, clock, nogoods, improve_conflicts, emit,
+                         "first plan along the goal agenda (the whole goal stalled)")
     # Quick tasks get a quick improvement: the budget scales with the first plan's work.
     h, model, spent = first
     session.decide_goal_directed(False)  # improving: VSIDS (goal-directed: dearer plans)
@@ -157,12 +181,19 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
         if not session.extend_to(h + 1, clock.deadline):
             break
         h += 1
+    return _improved(task, searched, best, clock, nogoods, improve_conflicts, emit, proof)
+
+
+def _improved(task: Task, searched: tuple[GroundTask, SearchProblem] | None, best: Model,
+              clock: Clock, nogoods: Nogoods, improve_conflicts: int, emit: Emit,
+              proof: str) -> SolveOutcome:
+    """The outcome of ``best``, improved on the object-restricted task where it can be."""
     if searched is not None and improve_conflicts > 0:
         restricted = _restricted_improvement(task, *searched, best, clock, nogoods)
         if restricted is not None:
             best = restricted
-            emit("plan", h, best.cost)
-            proof = (f"first plan at horizon {first[0]}; improved by weighted A* on the "
+            emit("plan", len(best.plan), best.cost)
+            proof = (f"{proof.split(';')[0]}; improved by weighted A* on the "
                      f"actions over the plan's and the goal's objects")
     return SolveOutcome(Status.SOLVED, best.plan, best.cost, optimal=False, proof=proof)
 
@@ -188,10 +219,13 @@ def _restricted_improvement(task: Task, ground: GroundTask, problem: SearchProbl
     return improved
 
 
-def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int,
-                emit: Emit) -> tuple[int, Model, int] | SolveOutcome:
+def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int, emit: Emit,
+                agenda: Agenda | None = None) -> tuple[int | None, Model, int] | SolveOutcome:
     """The first model over a few open horizons, solved round-robin, with the
-    conflicts it took.
+    conflicts it took. Where that takes AGENDA_AFTER conflicts, the ``agenda``
+    is asked for a plan; with one, the search goes on for as many conflicts
+    again for a cheaper plan, and returns the agenda's (horizon None) if it
+    finds none (also when the time runs out).
 
     Horizons are refuted one by one while that is cheap. A horizon that does not
     finish within its slice of conflicts stays open and a larger one (+50%)
@@ -213,24 +247,37 @@ def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int,
     open_ = [session.horizon]
     slice_ = FIRST_SLICE
     goal_directed = False
+    planned: Model | None = None  # the agenda's plan: from then on only cheaper ones
+    limit = 0  # ... for as many conflicts again as before it
+
+    def stop(outcome: SolveOutcome) -> tuple[int | None, Model, int] | SolveOutcome:
+        return outcome if planned is None else (None, planned, spent)
+
     while True:
         for i, h in enumerate(open_):
             if h <= refuted:
                 continue
             if not session.extend_to(h, clock.deadline):
-                return timed_out(None, h, "S")
+                return stop(timed_out(None, h, "S"))
             emit("horizon", h, None)
             shot = session.solve(optimize=False, time_limit=clock.remaining(),
-                                 conflicts=max(1, int(slice_ * GAMMA ** i)))
+                                 conflicts=max(1, int(slice_ * GAMMA ** i)),
+                                 bound=None if planned is None else planned.cost - 1)
             spent += shot.conflicts
             if shot.model is not None:
                 return h, shot.model, spent
+            if planned is not None and spent >= limit:
+                return None, planned, spent
+            if agenda is not None and spent >= AGENDA_AFTER:
+                planned, agenda, limit = agenda(), None, 2 * spent  # asked once
+                if planned is not None:
+                    emit("plan", len(planned.plan), planned.cost)
             if clock.expired():
-                return timed_out(None, h, "S")
-            if shot.status is ShotStatus.UNSAT:
+                return stop(timed_out(None, h, "S"))
+            if shot.status is ShotStatus.UNSAT:  # with a plan: none cheaper up to h
                 refuted = max(refuted, h)
         if refuted >= max_horizon:
-            return capped(refuted)
+            return stop(capped(refuted))
         still_open = [h for h in open_ if h > refuted]
         open_ = sorted({refuted + 1, *still_open})
         if still_open:

@@ -1,0 +1,3 @@
+(define (problem bw-20-1) (:domain BLOCKS) (:objects b0 b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 b13 b14 b15 b16 b17 b18 b19 - block)
+(:INIT (HANDEMPTY) (ONTABLE b11) (ON b5 b11) (CLEAR b5) (ONTABLE b17) (ON b19 b17) (ON b9 b19) (CLEAR b9) (ONTABLE b0) (ON b16 b0) (CLEAR b16) (ONTABLE b1) (ON b15 b1) (CLEAR b15) (ONTABLE b6) (ON b10 b6) (ON b13 b10) (ON b14 b13) (ON b12 b14) (ON b7 b12) (ON b3 b7) (ON b8 b3) (ON b2 b8) (ON b18 b2) (ON b4 b18) (CLEAR b4))
+(:goal (AND (ON b17 b18) (ON b12 b7) (ON b19 b12) (ON b16 b2) (ON b6 b16) (ON b8 b6) (ON b15 b8) (ON b1 b15) (ON b4 b1) (ON b11 b4) (ON b10 b11) (ON b5 b10) (ON b3 b5) (ON b9 b0))))

@@ -1,0 +1,3 @@
+(define (problem bw-20-2) (:domain BLOCKS) (:objects b0 b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 b13 b14 b15 b16 b17 b18 b19 - block)
+(:INIT (HANDEMPTY) (ONTABLE b7) (ON b6 b7) (ON b17 b6) (ON b8 b17) (ON b19 b8) (ON b15 b19) (ON b13 b15) (ON b0 b13) (ON b3 b0) (ON b9 b3) (ON b14 b9) (ON b4 b14) (ON b10 b4) (ON b12 b10) (CLEAR b12) (ONTABLE b16) (CLEAR b16) (ONTABLE b5) (CLEAR b5) (ONTABLE b11) (CLEAR b11) (ONTABLE b18) (CLEAR b18) (ONTABLE b2) (ON b1 b2) (CLEAR b1))
+(:goal (AND (ON b2 b0) (ON b4 b2) (ON b6 b4) (ON b15 b6) (ON b3 b15) (ON b1 b3) (ON b7 b1) (ON b10 b7) (ON b19 b10) (ON b9 b19) (ON b18 b9) (ON b8 b12) (ON b11 b8) (ON b14 b13) (ON b17 b5) (ON b16 b17))))

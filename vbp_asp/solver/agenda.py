@@ -1,0 +1,247 @@
+"""Mode S's goal agenda: a long plan as a row of short ones, each solved by clingo.
+
+Where the first-plan search over the whole goal stalls (generated blocksworld
+tasks of 25 and more blocks: no horizon settled in 30 s, each of clasp's
+conflicts costing about a millisecond on 400 000 rules), the goal is reached a
+literal at a time. The order is Koehler and Hoffmann's goal agenda (JAIR
+2000): g2 comes before g1 where g2 cannot be reached, delete-relaxed, from the
+states in which g1 has just been made true without an action that deletes g1
+(:func:`goal_orderings`; with the verified mutexes blocksworld's towers are
+built from the bottom up). Of the goals free to go next, one that waited for
+the last is taken (a tower is finished before the next is begun), then the
+nearest from the current state (:func:`next_goal`).
+
+Chunk k starts in the state chunks 1..k-1 reached and must reach their goal
+literals and its own. All chunks run on one grounding of the task's candidate
+actions (``chunk.lp``: the start state and the wanted goal literals are
+externals): a state the chunks reach is reachable from the initial one, so the
+candidates grounded for it cover its successors, and MODIFY's pins hold as for
+the whole goal. A chunk is solved at the smallest horizon (at most
+:data:`CHUNK_HORIZONS`) clingo finds a plan for within the agenda's budget of
+conflicts, without phase saving (the chunk before's choices misled clasp:
+blocksworld-30 took 20 000 conflicts without a plan, 532 with none saved), and
+shortened by greedy action elimination before the next chunk starts from its
+end. A state from which a goal is delete-relaxed unreachable ends the agenda
+(parking: a car parked behind itself).
+
+The plan is the chunks' plans one after the other, no proof of anything; mode S
+then shortens it as it does any plan. Generated blocksworld, 25-40 blocks
+(30 s, one view): 6 of 6 solved in 1-8 s (100-180 steps), 2 before.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterable
+
+from vbp_asp.asp.encodings import encoding_files
+from vbp_asp.asp.session import HorizonSession
+from vbp_asp.asp.shots import Model, ShotStatus
+from vbp_asp.solver.prepare import Prepared, arguments
+from vbp_asp.task.elimination import eliminate_actions
+from vbp_asp.task.ground import GroundTask
+from vbp_asp.task.model import GroundAction, Literal, Task
+
+#: Conflicts of all chunks of one agenda together (each of a few hundred at most
+#: where the agenda pays: its chunks need one to four steps).
+AGENDA_CONFLICTS = 20_000
+#: The most steps of one chunk: a chunk is a short plan, and each step more is
+#: grounded for all of them (refuted at once where a chunk is a dead end).
+CHUNK_HORIZONS = 16
+
+
+def goal_orderings(ground: GroundTask, mutexes: Iterable[frozenset[int]] = ()
+                   ) -> dict[int, set[int]]:
+    """Per goal fluent of ``ground``, the goal fluents that must be reached before it.
+
+    g2 must come before g1 where no action that does not delete g1 can add g2
+    from the states in which g1 has just been made true, relaxed: every fluent
+    is true there but those false after each achiever of g1 (it deletes them, or
+    they are in one of the ``mutexes`` with a fluent it leaves true), and what
+    the actions that keep g1 make of them."""
+    achievers: dict[int, list[int]] = {}
+    deleters: dict[int, set[int]] = {}
+    for index, (adds, deletes) in enumerate(zip(ground.add, ground.delete)):
+        for fluent in adds:
+            achievers.setdefault(fluent, []).append(index)
+        for fluent in deletes:
+            deleters.setdefault(fluent, set()).add(index)
+    exclusive: dict[int, set[int]] = {}
+    for group in mutexes:
+        for fluent in group:
+            exclusive.setdefault(fluent, set()).update(group - {fluent})
+    earlier: dict[int, set[int]] = {}
+    for goal in ground.goal:
+        true, false = _after_achieving(ground, achievers.get(goal, []), exclusive)
+        banned = deleters.get(goal, set())
+        unreached = _unreached(ground, achievers, false, banned)
+        earlier[goal] = {other for other in ground.goal if other != goal and other not in true
+                         and not any(index not in banned and not unreached.intersection(
+                             ground.pre[index]) for index in achievers.get(other, []))}
+    return earlier
+
+
+def next_goal(goals: Iterable[int], earlier: dict[int, set[int]], done: list[int],
+              distance: dict[int, int]) -> int:
+    """The next goal of the agenda: one whose predecessors are all ``done`` (a
+    cycle of orderings is broken at its first goal); of those, one that had to
+    wait for the last one done (depth first: a tower is finished before the
+    next is begun), then the nearest by ``distance`` (delete-relaxed layers from
+    the current state), then the first in goal order."""
+    finished = set(done)
+    left = [g for g in goals if g not in finished]
+    ready = [g for g in left if earlier[g] <= finished] or left[:1]
+    follow = [g for g in ready if done and done[-1] in earlier[g]]
+    return min(follow or ready, key=lambda g: distance.get(g, len(distance) + 1))
+
+
+def goal_agenda(ground: GroundTask, mutexes: Iterable[frozenset[int]] = ()) -> list[int]:
+    """The goal fluents in agenda order, the distances all from the initial state
+    (:func:`agenda_plan` measures them from the state each chunk starts in)."""
+    earlier = goal_orderings(ground, mutexes)
+    distance = relaxed_distances(ground, set(ground.init))
+    order: list[int] = []
+    while len(order) < len(ground.goal):
+        order.append(next_goal(ground.goal, earlier, order, distance))
+    return order
+
+
+def relaxed_distances(ground: GroundTask, state: set[int]) -> dict[int, int]:
+    """The delete-relaxed layer in which each reachable fluent first holds from ``state``."""
+    missing = [len(set(pre)) for pre in ground.pre]
+    by_pre: dict[int, list[int]] = {}
+    for index, pre in enumerate(ground.pre):
+        for fluent in set(pre):
+            by_pre.setdefault(fluent, []).append(index)
+    distance = dict.fromkeys(state, 0)
+    layer, level = list(state), 0
+    ready = [index for index, count in enumerate(missing) if count == 0]
+    while layer or ready:
+        for fluent in layer:
+            for index in by_pre.get(fluent, ()):
+                missing[index] -= 1
+                if missing[index] == 0:
+                    ready.append(index)
+        level += 1
+        layer = []
+        for index in ready:
+            for fluent in ground.add[index]:
+                if fluent not in distance:
+                    distance[fluent] = level
+                    layer.append(fluent)
+        ready = []
+    return distance
+
+
+def _after_achieving(ground: GroundTask, achievers: list[int],
+                     exclusive: dict[int, set[int]]) -> tuple[set[int], set[int]]:
+    """The fluents true, and those false, whenever one of ``achievers`` has just
+    run: true what each adds or requires and keeps; false what each deletes
+    without adding, or what is exclusive with one of the true ones."""
+    true: set[int] | None = None
+    false: set[int] | None = None
+    for index in achievers:
+        adds = set(ground.add[index])
+        after = adds | (set(ground.pre[index]) - set(ground.delete[index]))
+        gone = set(ground.delete[index]) - adds
+        true = after if true is None else true & after
+        false = gone if false is None else false & gone
+    true, false = true or set(), false or set()
+    for fluent in true:
+        false |= exclusive.get(fluent, set())
+    return true, false - true
+
+
+def _unreached(ground: GroundTask, achievers: dict[int, list[int]], false: set[int],
+               banned: set[int]) -> set[int]:
+    """Of the ``false`` fluents (all others true), those no sequence of actions
+    outside ``banned`` makes true in the delete relaxation."""
+    unreached = set(false)
+    changed = True
+    while changed:
+        changed = False
+        for fluent in list(unreached):
+            if any(index not in banned and not unreached.intersection(ground.pre[index])
+                   for index in achievers.get(fluent, [])):
+                unreached.discard(fluent)
+                changed = True
+    return unreached
+
+
+def agenda_plan(prepared: Prepared) -> Model | None:
+    """A plan of the prepared task along its goal agenda, or None where a chunk
+    finds none within :data:`AGENDA_CONFLICTS` (or the time runs out). Only for a
+    STRIPS goal without nogoods: the recovering planner's nogoods forbid whole
+    plans, which no chunk sees."""
+    task = prepared.task
+    if prepared.compiled.nogoods or not prepared.compiled.strips or not task.is_strips \
+            or not prepared.ground.goal:
+        return None
+    # Without phase saving: the chunk before's choices misled clasp (blocksworld-30:
+    # 20 000 conflicts and no plan, 532 conflicts without).
+    session = HorizonSession(prepared.compiled, encoding_files("A"),
+                             [*arguments(prepared.options), "--save-progress=0"],
+                             prepared.stats, size_stats=False, mutexes=prepared.session.mutexes)
+    ground = session.ground_base()
+    session.add_mutexes()
+    index = {action: i for i, action in enumerate(ground.actions)}
+    earlier = goal_orderings(ground, (group for group, _ in session.mutexes.groups(ground)))
+    state, wanted, plan = set(ground.init), [], []
+    left = AGENDA_CONFLICTS
+    while len(wanted) < len(ground.goal):
+        distance = relaxed_distances(ground, state)
+        if any(goal not in distance for goal in ground.goal):
+            return None  # a dead end: the chunks so far made a goal unreachable
+        wanted.append(next_goal(ground.goal, earlier, wanted, distance))
+        avoid = ground.ngoal if len(wanted) == len(ground.goal) else ()
+        if all(f in state for f in wanted) and not any(f in state for f in avoid):
+            continue
+        session.restart(state, wanted, avoid)
+        steps, spent = _chunk(session, prepared, left)
+        left -= spent
+        if steps is None:
+            return None
+        steps = eliminate_actions(_chunk_task(task, ground, state, wanted, avoid), steps)
+        plan.extend(steps)
+        state = _after(ground, index, state, steps)
+    return Model(tuple(plan), (), sum(ground.cost[index[step]] for step in plan))
+
+
+def _chunk(session: HorizonSession, prepared: Prepared,
+           budget: int) -> tuple[tuple[GroundAction, ...] | None, int]:
+    """The first plan of the session's chunk at horizons 1, 2, ... CHUNK_HORIZONS,
+    with the conflicts spent; None where a horizon is left open by the budget or
+    the time, or none has a plan."""
+    spent, clock = 0, prepared.clock
+    for horizon in range(1, min(CHUNK_HORIZONS, prepared.options.max_horizon) + 1):
+        if not session.extend_to(horizon, clock.deadline):
+            break
+        shot = session.solve(optimize=False, time_limit=clock.remaining(),
+                             conflicts=budget - spent)
+        spent += shot.conflicts
+        if shot.model is not None:
+            return shot.model.plan, spent
+        if shot.status is not ShotStatus.UNSAT:
+            break
+    return None, spent
+
+
+def _chunk_task(task: Task, ground: GroundTask, state: set[int], wanted: list[int],
+                avoid: Iterable[int]) -> Task:
+    """The chunk as a task of its own (for the action elimination): the task's
+    static atoms and ``state`` initially, ``wanted`` true and ``avoid`` false at the end."""
+    fluents = ground.fluents
+    numbered = set(fluents)
+    init = {atom for atom in task.init if atom not in numbered} | {fluents[f] for f in state}
+    goal = (*(Literal(fluents[f], True) for f in wanted),
+            *(Literal(fluents[f], False) for f in avoid))
+    return dataclasses.replace(task, init=frozenset(init), goal=goal)
+
+
+def _after(ground: GroundTask, index: dict[GroundAction, int], state: set[int],
+           steps: Iterable[GroundAction]) -> set[int]:
+    """The state ``steps`` (candidates of ``ground``, a valid sequence) lead to."""
+    for step in steps:
+        i = index[step]
+        state = (state - set(ground.delete[i])) | set(ground.add[i])
+    return state
