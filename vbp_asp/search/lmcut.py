@@ -19,7 +19,7 @@ action of the cut.
 from __future__ import annotations
 
 import heapq
-from collections.abc import Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 from vbp_asp.task.ground import GroundTask
@@ -98,15 +98,26 @@ def relaxed_levels(fact_count: int, init: Sequence[int],
                    actions: Sequence[RelaxedAction]) -> list[float]:
     """Per action, the relaxed-planning-graph layer where it first becomes applicable
     (infinity if never): h^max of its preconditions with unit costs."""
-    start = fact_count
-    pres = [a.pre if a.pre else (start,) for a in actions]
+    levels = fact_levels(fact_count, [a.pre for a in actions], [a.add for a in actions])(init)
+    return [max((levels[f] for f in a.pre), default=0) for a in actions]
+
+
+def fact_levels(fact_count: int, pres: Sequence[tuple[int, ...]],
+                adds: Sequence[tuple[int, ...]]) -> Callable[[Iterable[int]], list[float]]:
+    """A function of a state: per fact, the relaxed-planning-graph layer where it
+    first holds from there (infinity if never), h^max with unit costs. The index
+    of the actions' preconditions is built once, for every state asked."""
+    start = fact_count  # a fact true in every state: the precondition of the free actions
+    padded = [pre if pre else (start,) for pre in pres]
     by_pre: list[list[int]] = [[] for _ in range(fact_count + 1)]
-    for index, pre in enumerate(pres):
+    for index, pre in enumerate(padded):
         for fact in set(pre):
             by_pre[fact].append(index)
-    hmax, _ = _hmax(fact_count + 1, (*init, start), pres, [a.add for a in actions],
-                    [1] * len(actions), by_pre)
-    return [max(hmax[f] for f in pre) for pre in pres]
+    listed, costs = list(adds), [1] * len(padded)
+
+    def levels(state: Iterable[int]) -> list[float]:
+        return _hmax(fact_count + 1, (*state, start), padded, listed, costs, by_pre)[0]
+    return levels
 
 
 def _hmax(facts: int, init: Sequence[int], pres: list[tuple[int, ...]],

@@ -32,15 +32,16 @@ then shortens it as it does any plan. Generated blocksworld, 25-40 blocks
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 
 from vbp_asp.asp.encodings import encoding_files
 from vbp_asp.asp.session import HorizonSession
 from vbp_asp.asp.shots import Model, ShotStatus
+from vbp_asp.search.lmcut import INFINITY, fact_levels
 from vbp_asp.solver.prepare import Prepared, arguments
 from vbp_asp.task.elimination import eliminate_actions
 from vbp_asp.task.ground import GroundTask
-from vbp_asp.task.model import GroundAction, Literal, Task
+from vbp_asp.task.model import Atom, GroundAction, Literal, Task
 
 #: Conflicts of all chunks of one agenda together (each of a few hundred at most
 #: where the agenda pays: its chunks need one to four steps).
@@ -82,7 +83,7 @@ def goal_orderings(ground: GroundTask, mutexes: Iterable[frozenset[int]] = ()
 
 
 def next_goal(goals: Iterable[int], earlier: dict[int, set[int]], done: list[int],
-              distance: dict[int, int]) -> int:
+              distance: Sequence[float]) -> int:
     """The next goal of the agenda: one whose predecessors are all ``done`` (a
     cycle of orderings is broken at its first goal); of those, one that had to
     wait for the last one done (depth first: a tower is finished before the
@@ -92,45 +93,18 @@ def next_goal(goals: Iterable[int], earlier: dict[int, set[int]], done: list[int
     left = [g for g in goals if g not in finished]
     ready = [g for g in left if earlier[g] <= finished] or left[:1]
     follow = [g for g in ready if done and done[-1] in earlier[g]]
-    return min(follow or ready, key=lambda g: distance.get(g, len(distance) + 1))
+    return min(follow or ready, key=distance.__getitem__)
 
 
 def goal_agenda(ground: GroundTask, mutexes: Iterable[frozenset[int]] = ()) -> list[int]:
     """The goal fluents in agenda order, the distances all from the initial state
     (:func:`agenda_plan` measures them from the state each chunk starts in)."""
     earlier = goal_orderings(ground, mutexes)
-    distance = relaxed_distances(ground, set(ground.init))
+    distance = fact_levels(len(ground.fluents), ground.pre, ground.add)(ground.init)
     order: list[int] = []
     while len(order) < len(ground.goal):
         order.append(next_goal(ground.goal, earlier, order, distance))
     return order
-
-
-def relaxed_distances(ground: GroundTask, state: set[int]) -> dict[int, int]:
-    """The delete-relaxed layer in which each reachable fluent first holds from ``state``."""
-    missing = [len(set(pre)) for pre in ground.pre]
-    by_pre: dict[int, list[int]] = {}
-    for index, pre in enumerate(ground.pre):
-        for fluent in set(pre):
-            by_pre.setdefault(fluent, []).append(index)
-    distance = dict.fromkeys(state, 0)
-    layer, level = list(state), 0
-    ready = [index for index, count in enumerate(missing) if count == 0]
-    while layer or ready:
-        for fluent in layer:
-            for index in by_pre.get(fluent, ()):
-                missing[index] -= 1
-                if missing[index] == 0:
-                    ready.append(index)
-        level += 1
-        layer = []
-        for index in ready:
-            for fluent in ground.add[index]:
-                if fluent not in distance:
-                    distance[fluent] = level
-                    layer.append(fluent)
-        ready = []
-    return distance
 
 
 def _after_achieving(ground: GroundTask, achievers: list[int],
@@ -186,11 +160,14 @@ def agenda_plan(prepared: Prepared) -> Model | None:
     session.add_mutexes()
     index = {action: i for i, action in enumerate(ground.actions)}
     earlier = goal_orderings(ground, (group for group, _ in session.mutexes.groups(ground)))
+    levels = fact_levels(len(ground.fluents), ground.pre, ground.add)
+    numbered = set(ground.fluents)
+    static = frozenset(atom for atom in task.init if atom not in numbered)
     state, wanted, plan = set(ground.init), [], []
     left = AGENDA_CONFLICTS
     while len(wanted) < len(ground.goal):
-        distance = relaxed_distances(ground, state)
-        if any(goal not in distance for goal in ground.goal):
+        distance = levels(state)
+        if any(distance[goal] == INFINITY for goal in ground.goal):
             return None  # a dead end: the chunks so far made a goal unreachable
         wanted.append(next_goal(ground.goal, earlier, wanted, distance))
         avoid = ground.ngoal if len(wanted) == len(ground.goal) else ()
@@ -201,7 +178,8 @@ def agenda_plan(prepared: Prepared) -> Model | None:
         left -= spent
         if steps is None:
             return None
-        steps = eliminate_actions(_chunk_task(task, ground, state, wanted, avoid), steps)
+        steps = eliminate_actions(_chunk_task(task, ground, static, state, wanted, avoid),
+                                  steps)
         plan.extend(steps)
         state = _after(ground, index, state, steps)
     return Model(tuple(plan), (), sum(ground.cost[index[step]] for step in plan))
@@ -226,13 +204,12 @@ def _chunk(session: HorizonSession, prepared: Prepared,
     return None, spent
 
 
-def _chunk_task(task: Task, ground: GroundTask, state: set[int], wanted: list[int],
-                avoid: Iterable[int]) -> Task:
-    """The chunk as a task of its own (for the action elimination): the task's
-    static atoms and ``state`` initially, ``wanted`` true and ``avoid`` false at the end."""
+def _chunk_task(task: Task, ground: GroundTask, static: frozenset[Atom], state: set[int],
+                wanted: list[int], avoid: Iterable[int]) -> Task:
+    """The chunk as a task of its own (for the action elimination): the ``static``
+    atoms and ``state`` initially, ``wanted`` true and ``avoid`` false at the end."""
     fluents = ground.fluents
-    numbered = set(fluents)
-    init = {atom for atom in task.init if atom not in numbered} | {fluents[f] for f in state}
+    init = static | {fluents[f] for f in state}
     goal = (*(Literal(fluents[f], True) for f in wanted),
             *(Literal(fluents[f], False) for f in avoid))
     return dataclasses.replace(task, init=frozenset(init), goal=goal)

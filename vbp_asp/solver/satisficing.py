@@ -149,8 +149,9 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
     if first[0] is None:  # the goal agenda's plan: no horizon holds it
         best = polished(task, first[1], nogoods)
         emit("plan", len(best.plan), best.cost)
+        origin = "first plan along the goal agenda (the whole goal stalled)"
         return _improved(task, searched, best, clock, nogoods, improve_conflicts, emit,
-                         "first plan along the goal agenda (the whole goal stalled)")
+                         origin, origin)
     # Quick tasks get a quick improvement: the budget scales with the first plan's work.
     h, model, spent = first
     session.decide_goal_directed(False)  # improving: VSIDS (goal-directed: dearer plans)
@@ -181,19 +182,21 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
         if not session.extend_to(h + 1, clock.deadline):
             break
         h += 1
-    return _improved(task, searched, best, clock, nogoods, improve_conflicts, emit, proof)
+    return _improved(task, searched, best, clock, nogoods, improve_conflicts, emit,
+                     f"first plan at horizon {first[0]}", proof)
 
 
 def _improved(task: Task, searched: tuple[GroundTask, SearchProblem] | None, best: Model,
               clock: Clock, nogoods: Nogoods, improve_conflicts: int, emit: Emit,
-              proof: str) -> SolveOutcome:
-    """The outcome of ``best``, improved on the object-restricted task where it can be."""
+              origin: str, proof: str) -> SolveOutcome:
+    """The outcome of ``best`` (``origin``: where it came from; ``proof``: what is
+    known of it), improved on the object-restricted task where it can be."""
     if searched is not None and improve_conflicts > 0:
         restricted = _restricted_improvement(task, *searched, best, clock, nogoods)
         if restricted is not None:
             best = restricted
             emit("plan", len(best.plan), best.cost)
-            proof = (f"{proof.split(';')[0]}; improved by weighted A* on the "
+            proof = (f"{origin}; improved by weighted A* on the "
                      f"actions over the plan's and the goal's objects")
     return SolveOutcome(Status.SOLVED, best.plan, best.cost, optimal=False, proof=proof)
 
