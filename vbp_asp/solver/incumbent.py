@@ -24,7 +24,9 @@ class Incumbent:
 
     def __init__(self, costs: Sequence[int], lower: int, options: SolverOptions,
                  emit: Emit) -> None:
-        self.costs, self.lower = costs, lower  # lower: LM-cut, raised by the state-space search
+        self.costs, self.lower = costs, lower  # lower: LM-cut, raised by operator counting
+        self.lmcut = lower                     # and by the state-space search
+        self.counted: int | None = None        # operator counting's bound, where it raised lower
         self.options, self.emit = options, emit
         self.c_min = min(costs, default=1)
         self.c_max = max(costs, default=1)
@@ -43,6 +45,20 @@ class Incumbent:
         self.best, self.improved_at = model, horizon
         self.emit("plan", horizon, model.cost)
         return True
+
+    def raise_lower(self, counted: int) -> bool:
+        """Take operator counting's bound (:mod:`vbp_asp.asp.counting`) if it is
+        above the lower bound; True if it was."""
+        if counted <= self.lower:
+            return False
+        self.lower = self.counted = counted
+        return True
+
+    def lower_text(self) -> str:
+        """The lower bounds behind ``lower``, for the proofs: "LM-cut 21", or
+        "LM-cut 21, operator counting 23" where counting raised it."""
+        counted = "" if self.counted is None else f", operator counting {self.counted}"
+        return f"LM-cut {self.lmcut}{counted}"
 
     def cap(self) -> int | None:
         """The cost bound of the next shot: cheaper than the incumbent."""
@@ -69,9 +85,9 @@ class Incumbent:
         cost = self.best.cost
         proof = ""
         if cost <= self.lower:
-            proof = f"optimal: cost {cost} equals the LM-cut lower bound"
+            proof = f"optimal: cost {cost} equals the lower bound ({self.lower_text()})"
         elif self.uniform and found_here:
-            start = f"LM-cut bound {self.lower}, then " if self.lower else ""
+            start = f"lower bound {self.lower} ({self.lower_text()}), then " if self.lower else ""
             proof = (f"optimal: no plan has fewer than {h} steps ({start}each horizon "
                      f"refuted) and every action costs {self.c_min}")
         else:
@@ -118,7 +134,7 @@ class Incumbent:
         return SolveOutcome(Status.SOLVED, self.best.plan, self.best.cost, optimal=False,
                             stopped=stopped,
                             proof=f"minimal cost among plans of at most {horizon} steps "
-                                  f"({why}); LM-cut lower bound {self.lower}")
+                                  f"({why}); lower bound {self.lower} ({self.lower_text()})")
 
     def timed_out(self, unrefuted: int) -> SolveOutcome:
         """Time is up: the incumbent (if any) with the bound proven so far."""
@@ -134,5 +150,5 @@ class Incumbent:
         lower = max(self.lower, self.c_min * unrefuted)
         if self.best is not None:
             lower = min(lower, self.best.cost)
-        return (f"proven lower bound {lower} (LM-cut {self.lower}; no cheaper plan within "
+        return (f"proven lower bound {lower} ({self.lower_text()}; no cheaper plan within "
                 f"{max(0, unrefuted - 1)} steps)")

@@ -64,6 +64,7 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 
+from vbp_asp.asp.counting import OperatorCounting
 from vbp_asp.asp.session import HorizonSession
 from vbp_asp.asp.shots import Model, ShotStatus
 from vbp_asp.search.problem import SearchStatus, unsolvable_reason
@@ -132,6 +133,7 @@ class _Search:
         self.zero_tried: int | None = None        # incumbent cost it last failed to prove
         self.probed = False
         self.interrupted = False
+        self.counting: OperatorCounting | None = None  # built when first asked
 
     @property
     def best(self) -> Model | None:
@@ -144,6 +146,9 @@ class _Search:
         self.slice = self.options.o_slice_conflicts
         while True:
             outcome = self._space_outcome()
+            if outcome is not None:
+                return outcome
+            outcome = self._counted()
             if outcome is not None:
                 return outcome
             if self.best is not None:
@@ -200,6 +205,38 @@ class _Search:
         if self._out_of_time():
             return self._timed_out()
         return None
+
+    def _counted(self) -> SolveOutcome | None:
+        """Operator counting's lower bound (:mod:`vbp_asp.asp.counting`), asked for
+        before the first shot (budget: twice the lower bound plus c_max) and for
+        every plan dearer than the lower bound (budget: its cost - 1); a plan as
+        cheap as the lower bound (from LM-cut or counting) is optimal at once. No
+        plan has fewer than bound / c_max steps: the smallest unrefuted horizon rises.
+
+        Asked before the first shot rather than when the horizon loop stalls: on
+        the kitchen's pinned last views (OSO, clingo alone) the same plans with
+        fewer conflicts on every goal (0+5: 260 instead of 4 805, 5: 27 instead
+        of 4 326) for one 5-40 ms call."""
+        incumbent = self.incumbent
+        if incumbent.c_min > 0 and (self.best is None or self.best.cost > incumbent.lower):
+            self._raise_lower()
+        if self.best is not None and incumbent.c_min >= 0 and self.best.cost <= incumbent.lower:
+            return incumbent.optimal(f"optimal: cost {self.best.cost} equals the lower bound "
+                                     f"({incumbent.lower_text()})")
+        return None
+
+    def _raise_lower(self) -> None:
+        """The counting bound under the budget of :meth:`_counted`, taken where it is higher."""
+        incumbent = self.incumbent
+        if self.counting is None:
+            groups = self.prepared.session.mutexes.groups(self.ground)
+            self.counting = OperatorCounting(self.ground, [members for members, _ in groups],
+                                             self.prepared.bound.cuts if self.prepared.bound else ())
+        budget = (2 * incumbent.lower + incumbent.c_max if self.best is None
+                  else self.best.cost - 1)
+        bound = self.counting.bound(budget, self.clock.deadline)
+        if bound is not None and incumbent.raise_lower(bound):
+            self.low = max(self.low, min(-(-bound // incumbent.c_max), self.options.max_horizon))
 
     def _improve(self) -> SolveOutcome | None:
         """One shot for a cheaper plan at the largest horizon that can hold one.
