@@ -243,6 +243,9 @@ def test_a_variant_after_a_slash_gives_its_chain_options_in_the_same_run() -> No
     plan_only = vbp_command(instance, "OSO/plan", RunSettings(5.0))
     assert plan_only[plan_only.index("--pins") + 1] == "plan"
     assert "--pins" not in vbp_command(instance, "SSS", RunSettings(5.0))
+    alone = vbp_command(instance, "OSO/clingo", RunSettings(5.0))  # clingo alone
+    assert alone[alone.index("--state-limit") + 1] == "0"
+    assert "--state-limit" not in vbp_command(instance, "OSO", RunSettings(5.0))
 
 
 def test_auto_configs_plan_with_derived_views_and_record_the_derivation(mini: Instance,

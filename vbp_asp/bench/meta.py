@@ -87,8 +87,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--catalog", default=None, help="goal catalog (default: domains/kitchen)")
     p.add_argument("--configs", default=None,
                    help="vbp-asp mode strings; one letter = single view (no VBP), one letter "
-                        "per view = VBP, optionally /VARIANT for the chain "
-                        f"({', '.join(VARIANTS)}; e.g. SSS/strict) "
+                        "per view = VBP, optionally /VARIANT for the chain, the pins, derived "
+                        f"views or clingo alone ({', '.join(VARIANTS)}; e.g. SSS/strict, "
+                        "OSO/clingo) "
                         f"(default {','.join(VBP_CONFIGS)})")
     p.add_argument("--fd", dest="fd", action="store_true", default=True,
                    help="also run Fast Downward (default; skipped if not installed)")

@@ -41,7 +41,8 @@ STATUSES = ("solved-optimally", "solved", "unsolvable", "failed", "capped", "tim
 #: so that the chains are compared in one run and one table.
 VARIANTS = {"strict": ("--chain", "strict"), "recover": ("--chain", "recover"),
             "plan": ("--pins", "plan"), "union": ("--pins", "union"),
-            "both": ("--pins", "both"), "auto": ("--views", "auto")}
+            "both": ("--pins", "both"), "auto": ("--views", "auto"),
+            "clingo": ("--state-limit", "0")}  # clingo alone: no state-space search
 
 
 def modes_of(config: str) -> str:
