@@ -18,8 +18,10 @@ steps is cheaper than the incumbent U.
 
 1. LM-cut on the grounded delete relaxation gives a lower bound L on every
    plan's cost; its cuts become landmark constraints (``landmarks.lp``) and the
-   verified mutex groups redundant constraints (``mutex.lp``). No plan has
-   fewer than ceil(L / c_max) steps: the horizon starts there.
+   verified mutex groups redundant constraints (``mutex.lp``). Operator
+   counting (:mod:`vbp_asp.asp.counting`, a small clingo program of its own)
+   raises L before the first shot and again for every incumbent dearer than L.
+   No plan has fewer than ceil(L / c_max) steps: the horizon starts there.
 2. The smallest unrefuted horizon ``low`` is solved, one horizon at a time
    (optimizing where a plan exists), until there is an incumbent (a plan from
    clingo, the mode-S probe or the state-space search).
@@ -32,7 +34,7 @@ steps is cheaper than the incumbent U.
    alternate between two Controls with different clasp configurations
    (:mod:`vbp_asp.solver.portfolio`).
 4. U is proven optimal (:mod:`vbp_asp.solver.incumbent`) when
-   - U <= L (the LM-cut bound), or
+   - U <= L (LM-cut's or operator counting's bound; checked whenever U falls), or
    - all actions cost the same c > 0 and a plan was found at horizon ``low``
      (every smaller horizon is refuted, so U = c * low), or
    - the improvement shot at floor((U-1)/c_min) finishes, or the refutation
