@@ -231,9 +231,11 @@ class _Search:
         """The counting bound under the budget of :meth:`_counted`, taken where it is higher."""
         incumbent = self.incumbent
         if self.counting is None:
+            lmcut = self.prepared.bound
+            assert lmcut is not None  # solve_o's LM-cut
             groups = self.prepared.session.mutexes.groups(self.ground)
             self.counting = OperatorCounting(self.ground, [members for members, _ in groups],
-                                             self.prepared.bound.cuts if self.prepared.bound else ())
+                                             lmcut.cuts)
         budget = (2 * incumbent.lower + incumbent.c_max if self.best is None
                   else self.best.cost - 1)
         bound = self.counting.bound(budget, self.clock.deadline)
