@@ -12,11 +12,13 @@ import sys
 import pytest
 
 from tests.solver_checks import check_both_modes
+from tests.test_agenda import prepared_s
 from tests.test_plan_union import brute_union, session_of
 from tests.test_search_engine import optimum
 from vbp_asp.asp.program_text import program_text
 from vbp_asp.pddl.answer import plan_of_answer
 from vbp_asp.pddl.loader import load_task, parse_task
+from vbp_asp.solver.agenda import agenda_plan
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.task.model import Task
 from vbp_asp.task.validate import validate_plan
@@ -127,6 +129,18 @@ def test_the_random_problems_have_implied_groups() -> None:
         session, _ = session_of(_task(seed))
         implied += bool(session.base.groups.implied)
     assert implied >= 0.7 * len(SEEDS)
+
+
+@pytest.mark.parametrize("seed", (86, 135, *SEEDS[:10]))
+def test_the_goal_agendas_chunks_pick_members_where_they_start(seed: int) -> None:
+    # A chunk starts where the chunks before it ended, not in the initial state:
+    # a representative stands for the member that runs there (seeds 86 and 135
+    # were invalid when the members were picked from the initial state).
+    task = _task(seed)
+    model = agenda_plan(prepared_s(task))
+    assert model is not None
+    report = validate_plan(task, model.plan)
+    assert report.valid, report.message
 
 
 @pytest.mark.parametrize("state_limit", [SolverOptions().state_limit, 0],

@@ -168,13 +168,14 @@ def group_facts(groups: ActionGroups, task: GroundTask, actions: tuple[Symbol, .
     return facts
 
 
-def pick_members(groups: ActionGroups, task: GroundTask,
-                 steps: list[list[int]]) -> list[list[int]]:
+def pick_members(groups: ActionGroups, task: GroundTask, steps: list[list[int]],
+                 start: Iterable[int] | None = None) -> list[list[int]]:
     """``steps`` (action indices, each step in the order its actions run) with each
     representative replaced by the first member of its group whose preconditions
-    hold where it runs, in the state the steps before it reach from the initial
-    state (the encodings guarantee there is one)."""
-    state = set(task.init)
+    hold where it runs, in the state the steps before it reach from ``start``
+    (default: the initial state; the goal agenda's chunks start elsewhere). The
+    encodings guarantee there is one."""
+    state = set(task.init if start is None else start)
     picked: list[list[int]] = []
     for step in steps:
         taken: list[int] = []

@@ -397,7 +397,7 @@ class HorizonSession:
                                                         in groups.implied else (i,)))
         indices = [sorted(by_step[t]) for t in sorted(by_step)]
         if groups is not None and groups.members:
-            indices = pick_members(groups, self.base.task, indices)
+            indices = pick_members(groups, self.base.task, indices, self._switched.get("start"))
         steps = tuple(tuple(self._actions[i] for i in step) for step in indices)
         cost = sum(self._costs[i] for step in indices for i in step)
         return Model(tuple(a for step in steps for a in step), steps, cost, frozenset(union))
