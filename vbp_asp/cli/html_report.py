@@ -184,6 +184,8 @@ def _view_card(view: Mapping[str, Any], view_count: int) -> str:
                     f'({_e(view["nogoods"])} nogoods)</span>')
     if view["widened"]:
         tags.append('<span class="badge">unions pinned</span>')
+    if view.get("focus") is not None:
+        tags.append(f'<span class="badge">planned over {_e(view["focus"])} objects</span>')
     if view["proof_bound"] is None:
         tags.append(f'<span class="badge">{"final chain" if view["in_chain"] else "replaced"}'
                     f'</span>')

@@ -26,6 +26,8 @@ def view_progress(record: ViewResult, view_count: int) -> str:
              " unrestricted (full task, no MODIFY)" if record.unrestricted else
              f" alternative {record.alternative} ({record.nogoods} nogoods)"
              if record.nogoods else " widened (unions pinned)" if record.widened else "")
+    if record.focus is not None:
+        again += f" focused ({record.focus} objects)"
     return (f"view {record.index}/{view_count}{again} [{record.mode}] {out.status}: "
             f"{len(record.predicates)} predicates, {record.actions_offered} actions "
             f"({len(record.actions_removed)} removed, {record.actions_pinned} pinned), "
@@ -78,6 +80,7 @@ def view_json(record: ViewResult, groups: Sequence[str] = ()) -> dict[str, Any]:
         "nogoods": record.nogoods,
         "unrestricted": record.unrestricted,
         "widened": record.widened,
+        "focus": record.focus,
         "proof_bound": record.bound,
         "started": round(record.started, 4),
         "seconds": round(record.seconds, 4),

@@ -26,6 +26,11 @@ class SolverOptions:
       minimizing cost after its first plan (it spends about the conflicts that
       first plan took, at least 500; 0: no improvement at all). Work, not
       seconds: the same plan on a slow or a loaded machine.
+    - ``s_first_conflicts``: mode S gives up when its first plan would take more
+      than this many clasp conflicts (0: no limit): a ``timeout`` stopped by
+      ``Stop.WORK_BUDGET``. The planner's object focus sets it
+      (:mod:`vbp_asp.vbp.focus`): a focused task without a quick plan makes way
+      for the whole view.
     - ``o_slice_conflicts``: clasp conflicts of mode O's first shots (doubling
       while shots run out); when no plan has appeared within them, mode O asks the
       fast mode-S encoding for a first plan (an upper bound that prunes the rest of
@@ -63,6 +68,7 @@ class SolverOptions:
     threads: int = 1
     clingo_args: tuple[str, ...] = ()
     s_improve_conflicts: int = 20_000
+    s_first_conflicts: int = 0
     o_slice_conflicts: int = 2_500
     o_proof_budget: float | None = None
     zero_cost_slack: int = 10

@@ -44,6 +44,7 @@ class Stop(str, Enum):
     TIME_LIMIT = "time-limit"            # the call's timeout (or mode O's o_proof_budget)
     HORIZON_CAP = "horizon-cap"          # max_horizon: a longer plan was not looked for
     ZERO_COST_SLACK = "zero-cost-slack"  # mode O, zero-cost actions: no cheaper plan came
+    WORK_BUDGET = "work-budget"          # mode S: no first plan within s_first_conflicts
 
     def __str__(self) -> str:
         return self.value

@@ -53,7 +53,7 @@ from vbp_asp.search.problem import (
     unsolvable_reason,
 )
 from vbp_asp.solver.agenda import agenda_plan
-from vbp_asp.solver.outcome import SolveOutcome, Status, Verdict, capped, timed_out
+from vbp_asp.solver.outcome import SolveOutcome, Status, Stop, Verdict, capped, timed_out
 from vbp_asp.solver.prepare import Prepared, small_task_budget
 from vbp_asp.solver.progress import Clock, Emit
 from vbp_asp.task.elimination import eliminate_actions
@@ -99,7 +99,7 @@ def solve_s(prepared: Prepared) -> Verdict:
     outcome = solve_satisficing(prepared.task, prepared.session, prepared.clock,
                                 options.max_horizon, options.s_improve_conflicts, prepared.emit,
                                 (prepared.ground, prepared.problem), prepared.compiled.nogoods,
-                                lambda: agenda_plan(prepared))
+                                lambda: agenda_plan(prepared), options.s_first_conflicts)
     return Verdict(outcome, minimal=False)
 
 
@@ -136,14 +136,16 @@ def settled_small(session: HorizonSession, ground: GroundTask, problem: SearchPr
 def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_horizon: int,
                       improve_conflicts: int, emit: Emit,
                       searched: tuple[GroundTask, SearchProblem] | None = None,
-                      nogoods: Nogoods = (), agenda: Agenda | None = None) -> SolveOutcome:
+                      nogoods: Nogoods = (), agenda: Agenda | None = None,
+                      first_conflicts: int = 0) -> SolveOutcome:
     """Mode S on a session whose ``base`` is grounded (see the module docstring);
     with ``searched`` (the session's ground task and its search form) the plan
     is finally improved on the object-restricted task
     (:mod:`vbp_asp.search.improve`); every plan escapes the ``nogoods`` the
     session's program holds; ``agenda`` gives a plan along the goal agenda
-    (:mod:`vbp_asp.solver.agenda`) once the first plan takes AGENDA_AFTER conflicts."""
-    first = _first_plan(session, clock, max_horizon, emit, agenda)
+    (:mod:`vbp_asp.solver.agenda`) once the first plan takes AGENDA_AFTER conflicts;
+    with ``first_conflicts`` the search gives up after that many without a plan."""
+    first = _first_plan(session, clock, max_horizon, emit, agenda, first_conflicts)
     if isinstance(first, SolveOutcome):
         return first
     if first[0] is None:  # the goal agenda's plan: no horizon holds it
@@ -223,7 +225,8 @@ def _restricted_improvement(task: Task, ground: GroundTask, problem: SearchProbl
 
 
 def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int, emit: Emit,
-                agenda: Agenda | None = None) -> tuple[int | None, Model, int] | SolveOutcome:
+                agenda: Agenda | None = None,
+                budget: int = 0) -> tuple[int | None, Model, int] | SolveOutcome:
     """The first model over a few open horizons, solved round-robin, with the
     conflicts it took. Where that takes AGENDA_AFTER conflicts, the ``agenda``
     is asked for a plan; with one, the search goes on for as many conflicts
@@ -271,6 +274,9 @@ def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int, emit: E
                 return h, shot.model, spent
             if planned is not None and spent >= limit:
                 return None, planned, spent
+            if budget and spent >= budget and planned is None:
+                return SolveOutcome(Status.TIMEOUT, stopped=Stop.WORK_BUDGET,
+                                    reason=f"no plan within {spent} conflicts (mode S)")
             if agenda is not None and spent >= AGENDA_AFTER:
                 planned, agenda, limit = agenda(), None, 2 * spent  # asked once
                 if planned is not None:

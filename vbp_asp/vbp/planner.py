@@ -47,6 +47,8 @@ After the first complete plan the chain may also refine ``alternatives``
 more plans of view 1 (each with a nogood on the ones before), each tying with
 the first and cheaper than the best complete plan; the cheapest is kept (off
 by default: on the kitchen catalog it finds nothing cheaper than the unions).
+A later view in mode S is solved over its object focus first, and over the
+whole view where that finds no plan (:mod:`vbp_asp.vbp.focus`).
 
 With every view in mode O (and the recovering chain) the optimum is the
 task's: the chain runs in mode S for a first plan, which
@@ -71,6 +73,7 @@ from vbp_asp.solver.solve import solve
 from vbp_asp.task.model import GroundAction, Nogoods, Task
 from vbp_asp.task.proofs import analyse_goal
 from vbp_asp.task.validate import validate_plan
+from vbp_asp.vbp.focus import solve_view_task
 from vbp_asp.vbp.modify import ActionOffer, count_pinned, initial_offer, modify
 from vbp_asp.vbp.optimum import prove_optimum
 from vbp_asp.vbp.options import PlanOptions, expand_modes
@@ -126,14 +129,12 @@ class _Run:
         began = time.monotonic()
         mode = self.modes[view.index - 1]
         program = view_program(self.task, view, offer, mode, nogoods)
-        refined_later = view.index < len(self.spec.views)
-        solver = self.options.solver
-        outcome = solve(program.filtered.task, mode, pins=program.pins, nogoods=nogoods,
-                        options=replace(solver, timeout=self.remaining(),
-                                        goal_analysis=view.index == 1, s_fallback=True,
-                                        refined_later=refined_later,
-                                        pin_alternatives=self.unions and refined_later),
-                        on_event=self.on_event)
+        later = view.index < len(self.spec.views)
+        options = replace(self.options.solver, goal_analysis=view.index == 1, s_fallback=True,
+                          refined_later=later, pin_alternatives=self.unions and later)
+        outcome, focus = solve_view_task(program.filtered.task, mode, program.pins, nogoods,
+                                         options, self.remaining, self.on_event,
+                                         focus=mode == "S" and view.index > 1)
         if outcome.goal_proof is not None:
             outcome = replace(outcome, reason=f"view {view.index}: {outcome.reason}")
         record = ViewResult(
@@ -142,7 +143,7 @@ class _Run:
             actions_removed=program.filtered.removed_actions,
             actions_pinned=count_pinned(program.pins), outcome=outcome,
             seconds=time.monotonic() - began, alternative=len(nogoods) + 1,
-            nogoods=len(nogoods), widened=self.wide and view.index > 1)
+            nogoods=len(nogoods), widened=self.wide and view.index > 1, focus=focus)
         self._report(record, program)
         return program, record
 

@@ -36,6 +36,9 @@ class ViewResult:
     unrestricted: bool = False
     #: Offered what MODIFY derived from the unions of the earlier views' plans.
     widened: bool = False
+    #: The objects of the focus its plan was found over (None: the whole view;
+    #: :mod:`vbp_asp.vbp.focus`).
+    focus: int | None = None
     #: A view of the proof of the task's optimum (:mod:`vbp_asp.vbp.optimum`):
     #: the cost bound its plans were looked at under (None: not such a view).
     bound: int | None = None
