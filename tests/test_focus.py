@@ -123,6 +123,7 @@ def test_the_grown_kitchen_plans_its_second_view_over_a_focus(copies: int) -> No
     result = plan_task(scene, views, PlanOptions(modes="OSO", timeout=60))
     assert result.status.has_plan and result.cost == 8  # lama-first's cost at k = 1..3
     assert result.views[1].focus is not None and 2 * result.views[1].focus <= len(scene.objects)
+    assert result.views[0].focus is None and result.views[2].focus is None  # view 1; mode O
     assert validate_plan(scene, result.plan).valid
 
 

@@ -67,6 +67,9 @@ def test_the_plan_report_is_well_formed_and_shows_each_view_and_the_plan(
         shown = [_text(e) for e in card.iter("span") if "group" in _classes(e)]
         assert shown == groups
         assert "mode S" in _text(card) and "solved" in _text(card)
+    # View 2 is planned over its object focus (vbp_asp/vbp/focus.py); view 1 never is.
+    assert "planned over 11 objects" in _text(cards[1])
+    assert "planned over" not in _text(cards[0])
     final = next(e for e in root.iter("section") if "final" in _classes(e))
     assert [_text(li) for li in final.iter("li")] == steps
     assert "cost 8" in _text(final)
