@@ -7,8 +7,8 @@ import random
 import pytest
 
 from vbp_asp.pddl.loader import parse_task
-from vbp_asp.solver import satisficing
-from vbp_asp.solver.agenda import agenda_plan, goal_agenda
+from vbp_asp.solver import agenda, satisficing
+from vbp_asp.solver.agenda import agenda_plan, dead_end_actions, goal_agenda
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.prepare import Prepared, prepare
 from vbp_asp.solver.progress import Clock
@@ -130,3 +130,103 @@ def test_a_chunk_that_leads_into_a_dead_end_ends_the_agenda() -> None:
     task = parse_task(ONE_WAY, """(define (problem fork) (:domain one-way) (:objects a b c)
         (:init (at a) (road a b) (road a c)) (:goal (and (flag b) (flag c))))""")
     assert agenda_plan(prepared_s(task)) is None
+
+
+PARKING = """(define (domain parking)
+  (:requirements :strips :typing)
+  (:types car curb)
+  (:predicates (at-curb ?car - car) (at-curb-num ?car - car ?curb - curb)
+               (behind-car ?car ?front-car - car) (car-clear ?car - car) (curb-clear ?curb - curb))
+  (:action move-curb-to-curb :parameters (?car - car ?curbsrc ?curbdest - curb)
+    :precondition (and (car-clear ?car) (curb-clear ?curbdest) (at-curb-num ?car ?curbsrc))
+    :effect (and (not (curb-clear ?curbdest)) (curb-clear ?curbsrc)
+                 (at-curb-num ?car ?curbdest) (not (at-curb-num ?car ?curbsrc))))
+  (:action move-curb-to-car :parameters (?car - car ?curbsrc - curb ?cardest - car)
+    :precondition (and (car-clear ?car) (car-clear ?cardest) (at-curb-num ?car ?curbsrc)
+                       (at-curb ?cardest))
+    :effect (and (not (car-clear ?cardest)) (curb-clear ?curbsrc) (behind-car ?car ?cardest)
+                 (not (at-curb-num ?car ?curbsrc)) (not (at-curb ?car))))
+  (:action move-car-to-curb :parameters (?car - car ?carsrc - car ?curbdest - curb)
+    :precondition (and (car-clear ?car) (curb-clear ?curbdest) (behind-car ?car ?carsrc))
+    :effect (and (not (curb-clear ?curbdest)) (car-clear ?carsrc) (at-curb-num ?car ?curbdest)
+                 (not (behind-car ?car ?carsrc)) (at-curb ?car)))
+  (:action move-car-to-car :parameters (?car - car ?carsrc - car ?cardest - car)
+    :precondition (and (car-clear ?car) (car-clear ?cardest) (behind-car ?car ?carsrc)
+                       (at-curb ?cardest))
+    :effect (and (not (car-clear ?cardest)) (car-clear ?carsrc) (behind-car ?car ?cardest)
+                 (not (behind-car ?car ?carsrc)))))"""
+
+
+def parking(cars: int, curbs: int, seed: int) -> Task:
+    """``cars`` cars at ``curbs`` curbs, two deep at most, to be parked elsewhere."""
+    rng = random.Random(seed)
+
+    def lots() -> list[list[str]]:
+        names = [f"car{i}" for i in range(cars)]
+        rng.shuffle(names)
+        slots = [[] for _ in range(curbs)]
+        for name in names:
+            rng.choice([slot for slot in slots if len(slot) < 2]).append(name)
+        return slots
+
+    def facts(slots: list[list[str]], init: bool) -> list[str]:
+        out = []
+        for curb, slot in enumerate(slots):
+            if slot:
+                out += [f"(at-curb-num {slot[0]} curb{curb})"]
+                out += [f"(behind-car {slot[1]} {slot[0]})"] if len(slot) > 1 else []
+                out += [f"(at-curb {slot[0]})", f"(car-clear {slot[-1]})"] if init else []
+            elif init:
+                out.append(f"(curb-clear curb{curb})")
+        return out
+
+    problem = (f"(define (problem lot) (:domain parking) (:objects "
+               f"{' '.join(f'car{i}' for i in range(cars))} - car "
+               f"{' '.join(f'curb{i}' for i in range(curbs))} - curb) "
+               f"(:init {' '.join(facts(lots(), True))}) "
+               f"(:goal (and {' '.join(facts(lots(), False))})))")
+    return parse_task(PARKING, problem)
+
+
+def test_the_dead_end_actions_are_those_that_park_a_car_behind_itself() -> None:
+    # Behind itself a car is never clear again (the mutexes: a car is clear or has
+    # one behind it), so it never reaches its goal place; every other move can be
+    # undone. (move-car-to-car c c c needs c behind itself and clear: it never runs.)
+    prepared = prepared_s(parking(5, 3, 0))
+    ground, session = prepared.ground, prepared.session
+    mutexes = [group for group, _ in session.mutexes.groups(ground)]
+    dead = dead_end_actions(ground, mutexes, session.base.groups)
+    names = {ground.actions[i] for i in dead}
+    selfish = {a for a in ground.actions
+               if a.name in ("move-curb-to-car", "move-car-to-car")
+               and a.args[0] == a.args[2] != a.args[1]}
+    assert selfish and names == selfish
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_agenda_forbids_dead_end_actions_and_solves_the_chunk_again(seed: int) -> None:
+    task = parking(6, 4, seed)
+    found = agenda_plan(prepared_s(task))
+    assert found is not None
+    assert validate_plan(task, found.plan).valid
+    assert not any(step.args[0] == step.args[2] for step in found.plan if len(step.args) == 3
+                   and step.name in ("move-curb-to-car", "move-car-to-car"))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_chunk_too_long_for_a_sequential_plan_starts_the_agenda_over_with_exists_steps(
+        seed: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    task = towers(9, seed)
+    monkeypatch.setattr(agenda, "SEQUENTIAL_HORIZONS", 1)  # too short for most chunks
+    kinds: list[str] = []
+    solve = agenda._Chunks.solve
+
+    def spy(self, *args):  # type: ignore[no-untyped-def]
+        steps = solve(self, *args)
+        kinds.append("A" if self.long else "Q")
+        return steps
+
+    monkeypatch.setattr(agenda._Chunks, "solve", spy)
+    found = agenda_plan(prepared_s(task))
+    assert found is not None and validate_plan(task, found.plan).valid
+    assert "A" in kinds and "Q" not in kinds[kinds.index("A"):]

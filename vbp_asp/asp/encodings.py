@@ -37,8 +37,11 @@ _ENCODINGS: Mapping[str, tuple[str, ...]] = {
           "nogoods.lp", "goal.lp"),
     # Not planning modes: mode O's relaxation for proofs with zero-cost actions
     # (without the nogoods it is a relaxation still, so its proofs hold under them),
-    # and the chunks of mode S's goal agenda (vbp_asp/solver/agenda.py).
+    # and the chunks of mode S's goal agenda (vbp_asp/solver/agenda.py): sequential
+    # ("Q", the shortest chunk plans) and exists-step ("A", for chunks too long for Q).
     "Z": ("reachability.lp", "initial.lp", "relevance.lp", "zero_relaxed.lp", "mutex.lp"),
+    "Q": ("reachability.lp", "relevance.lp", "transition.lp", "sequential.lp", "mutex.lp",
+          "chunk.lp"),
     "A": ("reachability.lp", "relevance.lp", "exists_step.lp", "mutex.lp", "chunk.lp"),
 }
 

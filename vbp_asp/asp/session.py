@@ -110,6 +110,19 @@ class HorizonSession:
         assert self.base is not None, "ground_base first"
         self.add_facts(landmark_facts(self.base, cuts))
 
+    def forbid(self, actions: Iterable[int]) -> None:
+        """From the next solve on no plan uses these candidates (ground task indices:
+        ``chunk.lp`` reads them for later steps, each grounded step gets constraints)."""
+        assert self.base is not None, "ground_base first"
+        symbols = [self.base.actions[i] for i in actions]
+        self.add_facts(Function("forbidden", [symbol]) for symbol in symbols)
+        atoms = [self._ctl.symbolic_atoms[Function("occurs", [symbol, Number(t)])]
+                 for t in range(1, self.grounded + 1) for symbol in symbols]
+        with self._ctl.backend() as backend:
+            for atom in atoms:
+                if atom is not None:
+                    backend.add_rule([], [atom.literal])
+
     def use_pairwise_ordering(self) -> None:
         """``sequential_order.lp`` with one constraint per pair of actions (``order_pairs``)."""
         self.add_facts([Function("order_pairs")])
