@@ -230,3 +230,28 @@ def test_a_chunk_too_long_for_a_sequential_plan_starts_the_agenda_over_with_exis
     found = agenda_plan(prepared_s(task))
     assert found is not None and validate_plan(task, found.plan).valid
     assert "A" in kinds and "Q" not in kinds[kinds.index("A"):]
+
+
+@pytest.mark.parametrize("grounded_first", [False, True])
+@pytest.mark.parametrize("banned, kept", [("b", "c"), ("c", "b")])
+def test_a_forbidden_action_never_occurs_in_a_chunk(grounded_first: bool, banned: str,
+                                                    kept: str) -> None:
+    # a -> b -> d and a -> c -> d: forbidding the road into one leaves the way over
+    # the other, whether the steps were grounded before or not.
+    task = parse_task(ONE_WAY, """(define (problem square) (:domain one-way)
+        (:objects a b c d) (:init (at a) (road a b) (road b d) (road a c) (road c d))
+        (:goal (flag d)))""")
+    chunks = agenda._Chunks(prepared_s(task))
+    session, ground = chunks.session("Q"), chunks.ground
+    if grounded_first:
+        session.extend_to(3)
+    chunks.forbid({ground.actions.index(GroundAction("go", ("a", banned)))})
+    session.restart(set(ground.init), list(ground.goal), ())
+    for horizon in range(1, 4):
+        session.extend_to(horizon)
+        shot = session.solve(optimize=False, conflicts=1_000)
+        if shot.model is not None:
+            break
+    assert shot.model is not None
+    assert shot.model.plan == (GroundAction("go", ("a", kept)), GroundAction("go", (kept, "d")),
+                               GroundAction("raise", ("d",)))
