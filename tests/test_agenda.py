@@ -213,11 +213,12 @@ def test_the_agenda_forbids_dead_end_actions_and_solves_the_chunk_again(seed: in
                    and step.name in ("move-curb-to-car", "move-car-to-car"))
 
 
+@pytest.mark.parametrize("limit", [("SEQUENTIAL_HORIZONS", 1), ("SEQUENTIAL_CONFLICTS", 0)])
 @pytest.mark.parametrize("seed", range(3))
 def test_a_chunk_too_long_for_a_sequential_plan_starts_the_agenda_over_with_exists_steps(
-        seed: int, monkeypatch: pytest.MonkeyPatch) -> None:
+        seed: int, limit: tuple[str, int], monkeypatch: pytest.MonkeyPatch) -> None:
     task = towers(9, seed)
-    monkeypatch.setattr(agenda, "SEQUENTIAL_HORIZONS", 1)  # too short for most chunks
+    monkeypatch.setattr(agenda, *limit)  # too little for most chunks
     kinds: list[str] = []
     solve = agenda._Chunks.solve
 

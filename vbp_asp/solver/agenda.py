@@ -28,8 +28,9 @@ plan (from the wanted goals' delete-relaxed layer on, at most
 (generated miconic, 30-40 floors: 55-77 steps, 129-202 with exists-step
 chunks), and a parking chunk takes 0.1-0.7 s where one exists-step of it took
 15 000 conflicts. At the first chunk longer than that (blocksworld's towers)
-the agenda starts over with exists-step chunks (at most :data:`CHUNK_HORIZONS`
-steps), which pack long chunks into few steps.
+or costlier than :data:`SEQUENTIAL_CONFLICTS`, the agenda starts over with
+exists-step chunks (at most :data:`CHUNK_HORIZONS` steps), which pack long
+chunks into few steps.
 
 A state from which a goal is delete-relaxed unreachable is a dead end. The
 first time a chunk ends in one, the actions that lead to one from any state
@@ -66,6 +67,9 @@ AGENDA_CONFLICTS = 20_000
 #: them (refuted at once where a chunk is a dead end).
 SEQUENTIAL_HORIZONS = 12
 CHUNK_HORIZONS = 16
+#: The most conflicts of a sequential chunk; one that needs more counts as long,
+#: so that the exists-step agenda starts over with most of the budget left.
+SEQUENTIAL_CONFLICTS = AGENDA_CONFLICTS // 4
 #: The most relaxations the search for dead-end actions runs (one per distinct
 #: set of fluents an action leaves false; parking: 4 332, 0.6 s).
 DEAD_END_CHECKS = 10_000
@@ -294,10 +298,10 @@ class _Chunks:
               shortest: int) -> tuple[GroundAction, ...] | None:
         """A plan of the chunk from ``state`` to ``wanted`` (and none of ``avoid``):
         the shortest, sequential, or once a chunk was too long for one (more than
-        :data:`SEQUENTIAL_HORIZONS` steps: ``long``) one of at most
-        :data:`CHUNK_HORIZONS` exists-steps; None where the budget or the time ran
-        out first, or the chunk is long. No sequential plan is shorter than
-        ``shortest`` (the wanted goals' delete-relaxed layers)."""
+        :data:`SEQUENTIAL_HORIZONS` steps or :data:`SEQUENTIAL_CONFLICTS`:
+        ``long``) one of at most :data:`CHUNK_HORIZONS` exists-steps; None where
+        the budget or the time ran out first, or the chunk is long. No sequential
+        plan is shorter than ``shortest`` (the wanted goals' delete-relaxed layers)."""
         if not self.long and shortest > SEQUENTIAL_HORIZONS:
             self.long = True
             return None
@@ -305,9 +309,11 @@ class _Chunks:
             ("Q", shortest, SEQUENTIAL_HORIZONS)
         session = self.session(kind)
         session.restart(state, wanted, avoid)
-        steps, spent, refuted = _chunk(session, self._prepared, self.left, first, last)
+        sequential = kind == "Q"
+        budget = min(self.left, SEQUENTIAL_CONFLICTS) if sequential else self.left
+        steps, spent, refuted = _chunk(session, self._prepared, budget, first, last)
         self.left -= spent
-        if steps is None and refuted and kind == "Q":
+        if steps is None and sequential and (refuted or spent >= budget):
             self.long = True
         return steps
 
