@@ -270,7 +270,7 @@ class _Chunks:
         self.forbidden: set[int] | None = None  # the dead-end actions, once searched
         self.long = False  # a chunk had no sequential plan: exists-step chunks only
         self.left = AGENDA_CONFLICTS  # of all chunks together
-        self.ground = self.session("Q").ground_base()
+        self.ground = self.session("Q").base.task
 
     def session(self, kind: str) -> HorizonSession:
         """The session of ``kind``, base grounded, mutexes added (and the
@@ -305,12 +305,12 @@ class _Chunks:
         if not self.long and shortest > SEQUENTIAL_HORIZONS:
             self.long = True
             return None
-        kind, first, last = ("A", 1, CHUNK_HORIZONS) if self.long else \
-            ("Q", shortest, SEQUENTIAL_HORIZONS)
+        sequential = not self.long
+        kind, first, last, budget = (
+            ("Q", shortest, SEQUENTIAL_HORIZONS, min(self.left, SEQUENTIAL_CONFLICTS))
+            if sequential else ("A", 1, CHUNK_HORIZONS, self.left))
         session = self.session(kind)
         session.restart(state, wanted, avoid)
-        sequential = kind == "Q"
-        budget = min(self.left, SEQUENTIAL_CONFLICTS) if sequential else self.left
         steps, spent, refuted = _chunk(session, self._prepared, budget, first, last)
         self.left -= spent
         if steps is None and sequential and (refuted or spent >= budget):
