@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
+import vbp_asp.vbp.learning as learning
 import vbp_asp.vbp.optimum as optimum_module
-import vbp_asp.vbp.planner as planner_module
 from tests.test_plan_union import RING, brute_union, ring_problem, session_of
 from vbp_asp.pddl.loader import parse_task
 from vbp_asp.solver.options import DEFAULTS
@@ -231,7 +231,7 @@ def broken_ring(seed: int) -> Task:
 def test_an_unsolvable_answer_of_the_views_is_a_proof(seed: int, backjumps: bool,
                                                       monkeypatch: pytest.MonkeyPatch) -> None:
     if not backjumps:  # every failure goes back one view, until view 1 runs out of plans
-        monkeypatch.setattr(planner_module, "refuted_quickly", lambda task, pins: False)
+        monkeypatch.setattr(learning, "unrefuted_ground", relevant_ground)
     task = broken_ring(seed)
     views = parse_views(RING_VIEWS, task)
     result = plan_task(task, views, PlanOptions(timeout=60, backtracks=50))

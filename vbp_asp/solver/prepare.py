@@ -13,7 +13,8 @@ first:
 2. a goal literal on a static predicate that the initial state falsifies;
 3. a goal literal outside the delete relaxation (read off the grounded
    ``base``: ``reach/1``, and the deletes of reachable actions);
-4. mode O: LM-cut of the ground task (its bound and landmarks) is infinite.
+4. mode O: LM-cut of the ground task (its bound and landmarks) is infinite;
+5. a nogood holds every candidate action (no plan of candidates escapes it).
 
 2 and 3 are part of 1 and are skipped after it on a task without pins. Any
 of them makes the outcome ``unsolvable``.
@@ -114,6 +115,9 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
         if unreachable:
             return SolveOutcome(Status.UNSOLVABLE, stats=stats,
                                 reason=_unreachable_reason(unreachable[0]))
+    if any(nogood.issuperset(ground.actions) for nogood in compiled.nogoods):
+        return SolveOutcome(Status.UNSOLVABLE, stats=stats,
+                            reason="every candidate action is in a nogood: no plan escapes it")
     bound = None
     if mode == "O" and not ground.strips:  # LM-cut reads unconditional effects only
         bound = LmCut(0, ())
@@ -140,7 +144,7 @@ ADL_NOTE = ("conditional effects or derived predicates: LM-cut, the invariants, 
 #: A small task's state space is searched up to this many states, fewer with many
 #: candidate actions or ground rules (at most SMALL_TASK_WORK / ``per_state``): a
 #: few hundredths of a second. Mode S does so before any horizon
-#: (:func:`vbp_asp.solver.satisficing.settled_small`), and :func:`refuted_quickly`
+#: (:func:`vbp_asp.solver.satisficing.settled_small`), and :func:`unrefuted_ground`
 #: to show that a task has no plan.
 SMALL_TASK_STATES = 5_000
 SMALL_TASK_WORK = 150_000
@@ -151,22 +155,25 @@ def small_task_budget(problem: SearchProblem) -> int:
     return budget(SMALL_TASK_STATES, SMALL_TASK_WORK, problem.per_state)
 
 
-def refuted_quickly(task: Task, pins: Pins | None) -> bool:
-    """True where it is cheap to show that ``task`` under ``pins`` has no plan: a
-    false static goal, a goal literal outside the delete relaxation (as the
-    grounding of ``base`` computes it), or an exhausted small state space. Costs
-    one grounding of ``base`` and a search bounded in states (so machine speed
-    does not change the answer); the recovering planner uses it to find which
-    view's plan a failure goes back to."""
+def unrefuted_ground(task: Task, pins: Pins | None) -> GroundTask | None:
+    """``task``'s ground task under ``pins`` (as :func:`base_session` grounds it),
+    or None where it is cheap to show that it has no plan: a false static goal,
+    a goal literal outside the delete relaxation (as the grounding of ``base``
+    computes it), or an exhausted small state space. Costs one grounding of
+    ``base`` and a search bounded in states (so machine speed does not change
+    the answer); the recovering planner uses it to find which view's plan a
+    failure goes back to, and what else that failure rules out."""
     compiled = compile_task(task, pins)
     if compiled.false_static_goals:
-        return True
+        return None
     session, ground = base_session(compiled)
     if session.unreachable_goals(task.goal):
-        return True
+        return None
     problem = SearchProblem.of(ground)
-    return problem.searchable and \
-        astar(problem, small_task_budget(problem)).status is SearchStatus.UNSOLVABLE
+    if problem.searchable and \
+            astar(problem, small_task_budget(problem)).status is SearchStatus.UNSOLVABLE:
+        return None
+    return ground
 
 
 def base_session(compiled: CompiledTask,

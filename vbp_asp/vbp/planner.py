@@ -14,12 +14,13 @@ later view without a plan ends the run as ``failed``.
 ``recover`` (the default) goes back instead. When view k finds no plan under
 MODIFY's restriction, view k-1 is solved again with a *nogood*: the set of its
 ground actions that the failed plan had pinned (its steps, and the union of
-its other plans where MODIFY pins unions). Every plan of view k-1 must now use an action outside that set
-(``encodings/nogoods.lp``; the state-space searches get the same rule as an
-extra goal fluent, :meth:`vbp_asp.search.problem.SearchProblem.with_nogoods`).
+its other plans where MODIFY pins unions). Every plan of view k-1 must now use
+an action outside that set (``encodings/nogoods.lp``; the state-space searches
+get it as an extra goal fluent, :meth:`vbp_asp.search.problem.SearchProblem.with_nogoods`).
 A plan inside the set would give view k the same pins or fewer, and a view
 whose task only lost actions has no plan either; so where view k's failure was
-a proof (``unsolvable`` under the pins), the nogood loses no plan. (View 1
+a proof (``unsolvable`` under the pins), the nogood loses no plan, and it is
+widened to every action that keeps view k refuted (:mod:`vbp_asp.vbp.learning`). (View 1
 without a plan left is no proof even then: its plans are searched among the
 relevant actions only, and a plan of the task may pass through actions view 1
 finds irrelevant, as visitall's moves to cells off the goal.) When view k-1
@@ -67,13 +68,13 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
-from vbp_asp.solver.prepare import refuted_quickly
 from vbp_asp.solver.progress import EventCallback
 from vbp_asp.solver.solve import solve
 from vbp_asp.task.model import GroundAction, Nogoods, Task
 from vbp_asp.task.proofs import analyse_goal
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.focus import solve_view_task
+from vbp_asp.vbp.learning import culprit_view, learned_nogood
 from vbp_asp.vbp.modify import ActionOffer, count_pinned, initial_offer, modify
 from vbp_asp.vbp.optimum import prove_optimum
 from vbp_asp.vbp.options import PlanOptions, expand_modes
@@ -216,8 +217,7 @@ def plan_task(task: Task, views: ViewSpec | None = None,
 
 def _chain(run: _Run) -> PlanResult:
     """The chain over the views (module docstring), up to its best complete plan."""
-    task, options = run.task, run.options
-    views = run.spec.views
+    task, options, views = run.task, run.options, run.spec.views
     offers: list[ActionOffer] = [initial_offer(task)] * len(views)
     nogoods: list[list[frozenset[GroundAction]]] = [[] for _ in views]
     chain: list[ViewResult] = []  # the records of the views solved in the current chain
@@ -272,8 +272,8 @@ def _chain(run: _Run) -> PlanResult:
             return _no_plan(run, views[k], outcome, chain)
         elif k == 0 or run.backtracks >= options.backtracks:
             return _unrestricted(run, views[k], outcome, chain)
-        culprit = _culprit(run, views[k], offers[:k]) if outcome.status is Status.UNSOLVABLE \
-            else k - 1
+        culprit, widest, later = culprit_view(task, views[k], run.modes[k], offers[:k]) \
+            if outcome.status is Status.UNSOLVABLE else (k - 1, None, None)
         if culprit < 0 and best is not None:
             return run.kept(best)  # cannot be: a plan exists; the quick proof is not trusted
         if culprit < 0:
@@ -281,7 +281,8 @@ def _chain(run: _Run) -> PlanResult:
                 f"view {k + 1} without MODIFY's restriction (a relaxation of the task): "
                 f"{outcome.reason}"))
         run.backtracks += 1
-        nogoods[culprit].append(frozenset(handed[culprit]))
+        nogoods[culprit].append(frozenset(handed[culprit]) if later is None else learned_nogood(
+            task, offers[culprit], programs[culprit], handed[culprit], widest, later))
         k = culprit
 
 
@@ -318,26 +319,6 @@ def _widen_from(run: _Run, chain: list[ViewResult]) -> int | None:
         return None
     return next((i for i, record in enumerate(chain[:-1]) if record.outcome.alternatives),
                 None)
-
-
-def _culprit(run: _Run, view: View, offers: list[ActionOffer]) -> int:
-    """The view whose plan a proven failure of ``view`` goes back to (backjumping).
-
-    ``offers[i]`` is what view i was offered. Every offer MODIFY derives from a
-    plan of view i allows only instances that ``offers[i]`` allows, so where
-    ``view`` has no plan even under ``offers[i]`` (shown by
-    :func:`vbp_asp.solver.prepare.refuted_quickly`: delete relaxation or a
-    small exhausted state space), no plan of views i.. can help: the blame lies
-    with an earlier view. The result is the last view i under whose offer
-    ``view`` is not refuted that way, or -1 when it is refuted under every
-    offer (a proof for the task: view 1's offer restricts nothing).
-    """
-    mode = run.modes[view.index - 1]
-    for i in range(len(offers) - 1, -1, -1):
-        program = view_program(run.task, view, offers[i], mode)
-        if not refuted_quickly(program.filtered.task, program.pins):
-            return i
-    return -1
 
 
 def _worth_refining(outcome: SolveOutcome, best: PlanResult, first: int) -> bool:
