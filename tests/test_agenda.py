@@ -7,9 +7,10 @@ import random
 import pytest
 
 from vbp_asp.pddl.loader import parse_task
-from vbp_asp.solver import agenda, satisficing
+from vbp_asp.solver import agenda, optimal, satisficing
 from vbp_asp.solver.agenda import agenda_plan, dead_end_actions, goal_agenda
 from vbp_asp.solver.options import SolverOptions
+from vbp_asp.solver.outcome import Status
 from vbp_asp.solver.prepare import Prepared, prepare
 from vbp_asp.solver.progress import Clock
 from vbp_asp.solver.solve import solve
@@ -115,6 +116,26 @@ def test_a_stalled_first_plan_search_hands_over_to_the_agenda(
     assert outcome.proof.startswith("first plan along the goal agenda")
     assert validate_plan(task, outcome.plan).valid
 
+
+
+def test_mode_o_asks_the_agenda_when_its_mode_s_probe_stalls(monkeypatch: pytest.MonkeyPatch
+                                                             ) -> None:
+    """Mode O's probe for a first plan is mode S's search, goal agenda included
+    (IPC miconic-101, mode O: no plan in 20 s before, 81 steps now)."""
+    task = parking(6, 4, 0)
+    monkeypatch.setattr(satisficing, "AGENDA_AFTER", 0)  # stalled at once
+    asked = []
+
+    def counted(prepared: Prepared):
+        found = agenda_plan(prepared)
+        asked.append(found is not None)
+        return found
+
+    monkeypatch.setattr(optimal, "agenda_plan", counted)
+    outcome = solve(task, "O", options=SolverOptions(state_limit=0, timeout=60))
+    assert asked == [True]
+    assert outcome.status is Status.SOLVED_OPTIMALLY and outcome.cost == 11
+    assert validate_plan(task, outcome.plan).valid
 
 ONE_WAY = """(define (domain one-way)
   (:requirements :strips)

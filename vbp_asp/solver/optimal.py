@@ -7,7 +7,8 @@ grounds a single step. Otherwise it goes on in a child process up to
 ``state_limit`` states while clingo's horizon proof runs here; whichever
 finishes first decides, and the search's result interrupts clingo's running
 shot. When no plan has appeared within ``o_slice_conflicts`` conflicts, mode S
-(a separate Control) is asked for one: its cost bounds the rest.
+(a separate Control, its goal agenda included) is asked for one: its cost
+bounds the rest.
 
 clingo's proof. An optimum at one fixed horizon proves nothing by itself
 (Spies et al. 2019). The argument used here: the sequential encoding lets
@@ -71,6 +72,7 @@ from vbp_asp.asp.session import HorizonSession
 from vbp_asp.asp.shots import Model, ShotStatus
 from vbp_asp.search.problem import SearchStatus, unsolvable_reason
 from vbp_asp.search.prover import StateSpaceProver
+from vbp_asp.solver.agenda import agenda_plan
 from vbp_asp.solver.incumbent import Incumbent
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop, Verdict, capped
 from vbp_asp.solver.portfolio import PORTFOLIO_ARGUMENTS, Portfolio
@@ -360,9 +362,11 @@ class _Search:
         return self.best is None and not self.probed and not self.clock.expired()
 
     def _run_probe(self, horizon: int) -> None:
-        """A first plan from mode S (exists-step, its own Control), improved by
-        mode S's object-restricted search too: a cheaper incumbent is what mode O
-        returns when its proof does not finish (kitchen 0+3, view 2 of OOO: 18 -> 16)."""
+        """A first plan from mode S (exists-step, its own Control; the goal agenda
+        where the whole goal stalls), improved by mode S's object-restricted
+        search too: a cheaper incumbent is what mode O returns when its proof
+        does not finish (kitchen 0+3, view 2 of OOO: 18 -> 16; IPC miconic-101:
+        no plan in 20 s without the agenda, 81 steps with it)."""
         self.probed = True
         self.emit("probe", horizon, None)
         self.side, side_ground = self.prepared.side_session("S")
@@ -371,7 +375,8 @@ class _Search:
                                     min(PROBE_IMPROVE_CONFLICTS, self.options.s_improve_conflicts),
                                     lambda kind, h, cost: None,
                                     (side_ground, self.prepared.problem),
-                                    self.prepared.compiled.nogoods)
+                                    self.prepared.compiled.nogoods,
+                                    lambda: agenda_plan(self.prepared))
         # Only now: an interrupted shot would send mode S's loop to the next horizon.
         self.side.stop_when = self._space_news
         if outcome.status.has_plan and outcome.cost is not None:
