@@ -45,8 +45,8 @@ from vbp_asp.vbp.program import ViewProgram, view_program
 from vbp_asp.vbp.views import View
 
 #: The work one nogood may take: relaxed reachability checks times view k's
-#: candidates (each check a pass over them; a few checks per unit the failed
-#: plan lacks and view k needs, about 60 on broken_microwave's iced_mint_tea).
+#: candidates (each check a pass over them; a few checks per unit the failed plan
+#: lacks and view k needs: broken_microwave's iced_mint_tea, 22 over 931 candidates).
 LEARNING_WORK = 2_000_000
 
 Key = tuple[str, frozenset[tuple[str, str]]]
@@ -84,7 +84,7 @@ def learned_nogood(task: Task, offer: ActionOffer, program: ViewProgram,
     and ``later`` are the later view's program and ground task under ``offer``
     (:func:`culprit_view`)."""
     own = frozenset(handed)
-    if not _strips(later):
+    if not later.strips:
         return own
     # Actions with equal bindings on the parameters the later view keeps pin alike there.
     kept = widest.filtered.kept_parameters
@@ -99,7 +99,7 @@ def learned_nogood(task: Task, offer: ActionOffer, program: ViewProgram,
     if not _unreachable(later, _usable(_allowers(later, inside, kept, solved_with), inside)):
         return own  # refuted otherwise (a small exhausted state space): nothing to widen
     candidates = relevant_ground(program.filtered.task, program.pins)
-    if not _strips(candidates):
+    if not candidates.strips:
         return own
     key_of = {a: key(a) for a in dict.fromkeys((*handed, *candidates.actions))}
     units = list(dict.fromkeys(key_of.values()))
@@ -182,7 +182,3 @@ def _unreachable(ground: GroundTask, usable: list[int]) -> bool:
         return True
     deleted = {fluent for i in fired for fluent in ground.delete[i]}
     return any(fluent in ground.init and fluent not in deleted for fluent in ground.ngoal)
-
-
-def _strips(ground: GroundTask) -> bool:
-    return not ground.effects and not ground.axioms
