@@ -135,19 +135,28 @@ def _grow(inside: set[Key], rest: list[Key], refuted, checks: list[int]) -> set[
 
 def _allowers(ground: GroundTask, keys: Iterable[Key], kept: dict[str, tuple[str, ...]],
               solved_with: set[str]) -> list[frozenset[Key] | None]:
-    """Per candidate of the later view, the units whose pin allows it, or None if
-    MODIFY does not restrict its schema by view j's plan (view j was not given it)."""
-    by_schema: dict[str, list[Key]] = {}
+    """Per candidate of the later view, the units whose pin allows it (their
+    binding agrees with its arguments), or None if MODIFY does not restrict its
+    schema by view j's plan (view j was not given it). The units are indexed by
+    schema and bound parameters, so a candidate looks up one unit per set of them."""
+    index: dict[str, dict[tuple[str, ...], dict[tuple[str, ...], Key]]] = {}
     for key in keys:
-        by_schema.setdefault(key[0], []).append(key)
+        name, binding = key
+        pairs = sorted(binding)
+        by_values = index.setdefault(name, {}).setdefault(tuple(p for p, _ in pairs), {})
+        by_values[tuple(o for _, o in pairs)] = key
     allowers: list[frozenset[Key] | None] = []
     for action in ground.actions:
         if action.name not in solved_with:
             allowers.append(None)
             continue
-        full = frozenset(zip(kept[action.name], action.args))
-        allowers.append(frozenset(key for key in by_schema.get(action.name, ())
-                                  if key[1] <= full))
+        value = dict(zip(kept[action.name], action.args))
+        found = []
+        for parameters, by_values in index.get(action.name, {}).items():
+            key = by_values.get(tuple(value.get(p) for p in parameters))
+            if key is not None:
+                found.append(key)
+        allowers.append(frozenset(found))
     return allowers
 
 
