@@ -36,6 +36,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
+from vbp_asp.search.lmcut import INFINITY, fact_levels
 from vbp_asp.solver.prepare import unrefuted_ground
 from vbp_asp.solver.union import relevant_ground
 from vbp_asp.task.ground import GroundTask
@@ -164,30 +165,10 @@ def _unreachable(ground: GroundTask, usable: list[int]) -> bool:
     """Whether a goal literal fails in the delete relaxation with only the
     candidates ``usable``: a goal fluent never added, or a fluent the goal wants
     false that holds initially and is never deleted."""
-    true = set(ground.init)
-    waiting: dict[int, list[int]] = {}
-    missing: dict[int, int] = {}
-    ready: list[int] = []
-    for i in usable:
-        needed = set(ground.pre[i]) - true
-        missing[i] = len(needed)
-        if needed:
-            for fluent in needed:
-                waiting.setdefault(fluent, []).append(i)
-        else:
-            ready.append(i)
-    fired: list[int] = []
-    while ready:
-        i = ready.pop()
-        fired.append(i)
-        for fluent in ground.add[i]:
-            if fluent not in true:
-                true.add(fluent)
-                for j in waiting.pop(fluent, ()):
-                    missing[j] -= 1
-                    if missing[j] == 0:
-                        ready.append(j)
-    if any(goal not in true for goal in ground.goal):
+    pres = [ground.pre[i] for i in usable]
+    levels = fact_levels(len(ground.fluents), pres, [ground.add[i] for i in usable])(ground.init)
+    if any(levels[goal] == INFINITY for goal in ground.goal):
         return True
-    deleted = {fluent for i in fired for fluent in ground.delete[i]}
+    deleted = {fluent for i, pre in zip(usable, pres) if all(levels[f] < INFINITY for f in pre)
+               for fluent in ground.delete[i]}
     return any(fluent in ground.init and fluent not in deleted for fluent in ground.ngoal)
