@@ -151,11 +151,31 @@ def test_a_goal_without_a_proof_in_time_is_not_explained() -> None:
         assert found.status is Status.TIMEOUT and not found.conflict
 
 
-def test_a_view_that_has_no_plan_proves_the_goal_unsolvable(
+def test_a_kept_goal_atom_explains_soft_toast_at_once(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """grill_toasts' soft_toast: the task's horizons run for long, but view 1 (a
-    relaxation, derived) has three states and no plan; then the conflict shrinks
-    to the two literals no plan reaches together."""
+    """grill_toasts' soft_toast: the goal analysis proves it (the toaster deletes
+    the soft the goal keeps, and then nothing browns the bread)."""
+    variant = ROOT / "domains" / "kitchen" / "variants" / "grill_toasts"
+    assert main(["catalog", str(variant / "catalog.yaml"), "--export", str(tmp_path), "-q",
+                 "--only", "soft_toast"]) == 0
+    args = ["explain", str(variant / "domain.pddl"), str(tmp_path / "soft_toast.pddl"), "-q"]
+    assert main(args) == 10
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "unsolvable: (brown white_bread) and (soft white_bread) cannot both hold"
+    assert lines[1].startswith("proof: goal atom (brown white_bread) is unreachable once the "
+                               "actions that delete (soft white_bread) are dropped")
+    assert lines[2] == ("minimal: without any one of them a plan exists (without (brown "
+                        "white_bread): 0 steps; without (soft white_bread): 4 steps)")
+
+
+def test_a_view_that_has_no_plan_proves_the_goal_unsolvable(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch) -> None:
+    """soft_toast again, with the kept-goal proof of the goal analysis off: the
+    task's horizons run for long, but view 1 (a relaxation, derived) has three
+    states and no plan; then the conflict shrinks to the two literals no plan
+    reaches together."""
+    from vbp_asp.task import proofs
+    monkeypatch.setattr(proofs, "_kept_goals", lambda task, actions: None)
     variant = ROOT / "domains" / "kitchen" / "variants" / "grill_toasts"
     assert main(["catalog", str(variant / "catalog.yaml"), "--export", str(tmp_path), "-q",
                  "--only", "soft_toast"]) == 0

@@ -253,6 +253,37 @@ def test_negative_goal_on_an_atom_nothing_deletes() -> None:
                                          goal=("(not (big milk))",))) is None
 
 
+BREAD = {"food": ("object",), "dish": ("object",)}
+TOAST = schema("toast", "?b - food", add=["(brown ?b)", "(crumbs)"], delete=["(soft ?b)"])
+GRILL = schema("grill", "?b - food ?d - dish", add=["(brown ?b)"], delete=["(clean ?d)"])
+WASH = schema("wash", "?d - dish", pre=["(crumbs)"], add=["(clean ?d)"])
+
+
+def bread_task(*actions: Action) -> Task:
+    return make_task(list(actions), "bread - food plate - dish", ["(soft bread)", "(clean plate)"],
+                     ["(soft bread)", "(clean plate)", "(brown bread)"], types=BREAD)
+
+
+def test_a_kept_goal_atom_rules_out_its_deleters_until_the_goal_is_unreachable() -> None:
+    # soft is kept (nothing adds it): no toast; then nothing makes crumbs, so wash is
+    # unreachable and clean is kept too: no grill, and brown is unreachable.
+    proof = analyse_goal(bread_task(TOAST, GRILL, WASH))
+    assert proof.reason == (
+        "goal atom (brown bread) is unreachable once the actions that delete (soft bread), "
+        "(clean plate) are dropped: a plan cannot make a deleted kept goal true again (true in "
+        "init, no action left adds it; delete relaxation)")
+    assert proof.literals == (lit("(brown bread)"), lit("(soft bread)"), lit("(clean plate)"))
+    # with a way to make bread soft again, or crumbs without the toaster, a plan exists
+    moisten = schema("moisten", "?b - food", add=["(soft ?b)"])
+    spill = schema("spill", "", add=["(crumbs)"])
+    for task in (bread_task(TOAST, GRILL, WASH, moisten), bread_task(TOAST, GRILL, WASH, spill),
+                 bread_task(GRILL, WASH, spill)):
+        assert analyse_goal(task) is None
+    plan = [GroundAction("spill"), GroundAction("grill", ("bread", "plate")),
+            GroundAction("wash", ("plate",))]
+    assert validate_plan(bread_task(GRILL, WASH, spill), plan).valid
+
+
 def test_invariant_text() -> None:
     invariant = Invariant(
         (inv_module.InvariantPart("handempty", ()), inv_module.InvariantPart("on", ("?x", "*"))),

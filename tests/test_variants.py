@@ -58,6 +58,14 @@ def test_the_recovering_chain_solves_every_solvable_variant_goal(variant, goal) 
     assert validate_plan(task, result.plan).valid
 
 
+@pytest.mark.parametrize("variant,goal", entries("unsolvable"))
+def test_every_unsolvable_variant_goal_is_proven_unsolvable(variant, goal) -> None:
+    # no_door_skill's grilled_bread: the toaster would dry the bread that must stay
+    # soft, and the grill cannot be opened; proven on the full task (goal analysis).
+    _, result = run(variant, goal)
+    assert result.status is Status.UNSOLVABLE, result.reason
+
+
 def test_a_fridge_that_cannot_be_opened_fails_the_strict_chain_not_the_recovering_one() -> None:
     task, strict = run("no_door_skill", "cold_cola", chain="strict")
     assert strict.status is Status.FAILED

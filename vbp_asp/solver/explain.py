@@ -126,8 +126,8 @@ def explain(task: Task, timeout: float = 10.0, options: SolverOptions = DEFAULTS
     proof), the first as soon as it is known, so a caller can show it before
     minimality is settled. ``relaxations`` (most abstract first: the views
     before the last, FILTERed) can prove a goal unsolvable where the task is too
-    big to: a relaxation without a plan is a proof for the task (grill_toasts'
-    soft_toast: view 1 has 3 states, the task's horizons reach 196 in 20 s).
+    big to: a relaxation without a plan is a proof for the task (a view of
+    three states without a plan, where the task's horizons reach 196 in 20 s).
     Witness plans always come from the task itself."""
     start = time.monotonic()
     announce = on_conflict or (lambda conflict, proof: None)

@@ -12,23 +12,29 @@ literals involved for programs):
 4. a positive goal atom is outside the delete-relaxed fixpoint
    (:mod:`vbp_asp.task.reachability`);
 5. a negative goal names an atom true in ``init`` that no relaxed-reachable
-   action deletes.
+   action deletes;
+6. a positive goal atom is outside the delete-relaxed fixpoint of the actions
+   left once every action that deletes a *kept* goal atom is dropped: one true
+   in ``init`` that no action left adds back (:func:`_kept_goals`).
 
 Each is sound because what it rests on holds in every reachable state: static
 atoms keep their ``init`` truth; an invariant is used only after it is proven
 by induction over ``init`` and every action; the relaxed fixpoint contains
 every reachable atom and every applicable action, so an atom it does not
 reach is never true and an atom no reachable action deletes is never made
-false. None of them is complete: None means "not proven", never "solvable".
+false. For 6: a plan that deleted a kept goal atom could not make it true again,
+so no plan uses such an action, and what the relaxation of the others does not
+reach no plan reaches (the argument repeats as the fixpoint shrinks, which is
+how FD's lama-first sees dead ends of this kind). None of them is complete: None means "not proven", never "solvable".
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from vbp_asp.task.invariants import Invariant, synthesize_invariants
-from vbp_asp.task.model import Atom, GroundAction, Literal, Task
+from vbp_asp.task.model import Atom, GroundAction, Literal, Operator, Task
 from vbp_asp.task.reachability import relaxed_reachable
 
 
@@ -90,7 +96,7 @@ def analyse_goal(task: Task, invariants: Sequence[Invariant] | None = None) -> U
             return UnsolvabilityProof(f"goal atom {lit} is unreachable (delete relaxation)", (lit,))
     negative = [lit for lit in goal if not lit.positive and lit.atom in task.init]
     if negative:
-        deletable = _deletable(task, actions)
+        deletable = {atom for op in _bound(task, actions) for atom in op.del_effects}
         for lit in negative:
             if lit.atom not in deletable:
                 return UnsolvabilityProof(
@@ -98,15 +104,77 @@ def analyse_goal(task: Task, invariants: Sequence[Invariant] | None = None) -> U
                     "in init and no reachable action deletes it",
                     (lit,),
                 )
-    return None
+    return _kept_goals(task, actions)
 
 
-def _deletable(task: Task, actions: Iterable[GroundAction]) -> set[Atom]:
-    """Every atom some of the given ground actions deletes."""
-    deleted: set[Atom] = set()
-    for step in actions:
-        deleted.update(task.action(step.name).bind(step.args).del_effects)
-    return deleted
+def _kept_goals(task: Task, actions: Sequence[GroundAction]) -> UnsolvabilityProof | None:
+    """Check 6 of the module docstring on the relaxed-reachable ``actions``:
+    drop the deleters of every kept goal atom (true in ``init``, added by no
+    action left), recompute the relaxed fixpoint, repeat; a proof when a
+    positive goal atom falls outside it. Only the schemas that touch a goal
+    atom of ``init`` are bound until a kept atom has a deleter."""
+    goals = [lit.atom for lit in task.goal if lit.positive]
+    held = {atom for atom in goals if atom in task.init}
+    touching = {atom.predicate for atom in held}
+    schemas = {schema.name for schema in task.actions
+               if any(atom.predicate in touching for atom in (*schema.add_effects, *schema.del_effects))}
+    first = _bound(task, [step for step in actions if step.name in schemas])
+    added = {atom for op in first for atom in op.add_effects}
+    if not any(atom in held and atom not in added for op in first for atom in op.del_effects):
+        return None
+    kept: list[Atom] = []
+    left = _bound(task, actions)
+    while True:
+        added = {atom for op in left for atom in op.add_effects}
+        new = [atom for atom in held if atom not in added and atom not in kept]
+        if not any(atom in op.del_effects for op in left for atom in new):
+            return None
+        kept.extend(sorted(new))
+        left = [op for op in left if not any(atom in op.del_effects for atom in kept)]
+        reached, left = _relaxed_fixpoint(task.init, left)
+        for atom in goals:
+            if atom not in reached:
+                return UnsolvabilityProof(
+                    f"goal atom {atom} is unreachable once the actions that delete "
+                    f"{', '.join(map(str, kept))} are dropped: a plan cannot make a "
+                    "deleted kept goal true again (true in init, no action left adds "
+                    "it; delete relaxation)",
+                    (Literal(atom), *(Literal(a) for a in kept)),
+                )
+
+
+def _bound(task: Task, actions: Sequence[GroundAction]) -> list[Operator]:
+    """The operators of ground ``actions``: their preconditions and effects."""
+    return [task.action(step.name).bind(step.args) for step in actions]
+
+
+def _relaxed_fixpoint(init: frozenset[Atom], operators: Sequence[Operator]
+                      ) -> tuple[set[Atom], list[Operator]]:
+    """The atoms and operators (of ``operators``) reachable from ``init`` when
+    deletes and negative preconditions are ignored."""
+    reached = set(init)
+    waiting: dict[Atom, list[int]] = {}
+    missing = []
+    ready = []
+    for i, op in enumerate(operators):
+        pre = {lit.atom for lit in op.preconditions if lit.positive} - reached
+        missing.append(len(pre))
+        for atom in pre:
+            waiting.setdefault(atom, []).append(i)
+        if not pre:
+            ready.append(i)
+    applied = []
+    while ready:
+        i = ready.pop()
+        applied.append(i)
+        for atom in operators[i].add_effects:
+            if atom not in reached:
+                reached.add(atom)
+                for j in waiting.pop(atom, ()):
+                    missing[j] -= 1
+                    if not missing[j]:
+                        ready.append(j)
+    return reached, [operators[i] for i in sorted(applied)]
 
 
 def _functional(atom: Atom) -> str:
