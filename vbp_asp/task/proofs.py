@@ -111,16 +111,26 @@ def _kept_goals(task: Task, actions: Sequence[GroundAction]) -> UnsolvabilityPro
     """Check 6 of the module docstring on the relaxed-reachable ``actions``:
     drop the deleters of every kept goal atom (true in ``init``, added by no
     action left), recompute the relaxed fixpoint, repeat; a proof when a
-    positive goal atom falls outside it. Only the schemas that touch a goal
-    atom of ``init`` are bound until a kept atom has a deleter."""
+    positive goal atom falls outside it. Until a kept atom has a deleter,
+    only the effects on the predicates of goal atoms true in ``init`` are bound."""
     goals = [lit.atom for lit in task.goal if lit.positive]
     held = {atom for atom in goals if atom in task.init}
     touching = {atom.predicate for atom in held}
-    schemas = {schema.name for schema in task.actions
-               if any(atom.predicate in touching for atom in (*schema.add_effects, *schema.del_effects))}
-    first = _bound(task, [step for step in actions if step.name in schemas])
-    added = {atom for op in first for atom in op.add_effects}
-    if not any(atom in held and atom not in added for op in first for atom in op.del_effects):
+    effects = {}  # per schema: its effects on the predicates of held atoms
+    for schema in task.actions:
+        adds = [atom for atom in schema.add_effects if atom.predicate in touching]
+        dels = [atom for atom in schema.del_effects if atom.predicate in touching]
+        if adds or dels:
+            effects[schema.name] = schema.parameter_names, adds, dels
+    deleted: set[Atom] = set()
+    added: set[Atom] = set()
+    for step in actions:
+        if step.name in effects:
+            names, adds, dels = effects[step.name]
+            binding = dict(zip(names, step.args))
+            deleted.update(atom.substitute(binding) for atom in dels)
+            added.update(atom.substitute(binding) for atom in adds)
+    if not (deleted & held) - added:
         return None
     kept: list[Atom] = []
     left = _bound(task, actions)
