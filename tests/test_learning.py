@@ -76,7 +76,7 @@ def test_one_sound_learned_nogood_takes_view_two_past_the_device_view_three_cann
                   if v.index == 3)
     whole = view_program(task, failed, modify(task, offer, program.filtered,
                                               sorted(nogood, key=str)), "O")
-    assert unrefuted_ground(whole.filtered.task, whole.pins) is None
+    assert isinstance(unrefuted_ground(whole.filtered.task, whole.pins), str)
     # and view 2's next plan, which view 3 refines, escapes it
     assert not set(result.attempts[3].plan) <= nogood
 

@@ -10,11 +10,13 @@ Algorithm 1) shows what the recovery buys.
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import pytest
 
 from vbp_asp.solver.outcome import Status
+from vbp_asp.task.model import Atom
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.catalog import load_catalog
 from vbp_asp.vbp.options import PlanOptions
@@ -64,6 +66,23 @@ def test_every_unsolvable_variant_goal_is_proven_unsolvable(variant, goal) -> No
     # soft, and the grill cannot be opened; proven on the full task (goal analysis).
     _, result = run(variant, goal)
     assert result.status is Status.UNSOLVABLE, result.reason
+
+
+def test_kept_goal_atoms_refute_a_later_view_under_every_offer() -> None:
+    # no_door_skill's iced_mint_tea with the ice bucket closed: the water must stay
+    # cold (no door opens: neither fridge nor ice cubes cool again), and mint tea
+    # brews in hot water. The delete relaxation reaches everything; the kept-goal
+    # argument refutes view 3 under view 1's offer, so the first failure proves it.
+    catalog = load_catalog(VARIANTS / "no_door_skill" / "catalog.yaml")
+    entry = next(e for e in catalog.entries if e.id == "iced_mint_tea")
+    task = catalog.task_for(entry)
+    closed = dataclasses.replace(task, init=task.init - {Atom("open", ("ice_bucket",))})
+    result = plan_task(closed, catalog.views, PlanOptions(timeout=30, modes="OSO"))
+    assert result.status is Status.UNSOLVABLE
+    assert result.reason.startswith("view 3 without MODIFY's restriction (a relaxation of the "
+                                    "task): goal atom (mint water) is unreachable once the "
+                                    "actions that delete (cold water) are dropped")
+    assert [r.index for r in result.attempts] == [1, 2, 3] and result.backtracks == 0
 
 
 def test_a_fridge_that_cannot_be_opened_fails_the_strict_chain_not_the_recovering_one() -> None:

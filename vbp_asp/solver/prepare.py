@@ -12,7 +12,8 @@ first:
    (:func:`vbp_asp.task.proofs.analyse_goal`; before anything is compiled);
 2. a goal literal on a static predicate that the initial state falsifies;
 3. a goal literal outside the delete relaxation (read off the grounded
-   ``base``: ``reach/1``, and the deletes of reachable actions);
+   ``base``: ``reach/1``, and the deletes of reachable actions), or kept goal
+   atoms on the ground candidates (:func:`vbp_asp.task.kept.refutes_ground`);
 4. mode O: LM-cut of the ground task (its bound and landmarks) is infinite;
 5. a nogood holds every candidate action (no plan of candidates escapes it).
 
@@ -37,6 +38,7 @@ from vbp_asp.solver.outcome import SolveOutcome, Status
 from vbp_asp.solver.progress import Clock, EventCallback, Emit, emitter
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import Literal, Nogoods, Pins, Task
+from vbp_asp.task.kept import refutes_ground
 from vbp_asp.task.proofs import analyse_goal
 
 
@@ -115,6 +117,9 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
         if unreachable:
             return SolveOutcome(Status.UNSOLVABLE, stats=stats,
                                 reason=_unreachable_reason(unreachable[0]))
+        kept = refutes_ground(ground)
+        if kept is not None:
+            return SolveOutcome(Status.UNSOLVABLE, stats=stats, reason=kept)
     if any(nogood.issuperset(ground.actions) for nogood in compiled.nogoods):
         return SolveOutcome(Status.UNSOLVABLE, stats=stats,
                             reason="every candidate action is in a nogood: no plan escapes it")
@@ -155,24 +160,31 @@ def small_task_budget(problem: SearchProblem) -> int:
     return budget(SMALL_TASK_STATES, SMALL_TASK_WORK, problem.per_state)
 
 
-def unrefuted_ground(task: Task, pins: Pins | None) -> GroundTask | None:
+def unrefuted_ground(task: Task, pins: Pins | None) -> GroundTask | str:
     """``task``'s ground task under ``pins`` (as :func:`base_session` grounds it),
-    or None where it is cheap to show that it has no plan: a false static goal,
-    a goal literal outside the delete relaxation (as the grounding of ``base``
-    computes it), or an exhausted small state space. Costs one grounding of
-    ``base`` and a search bounded in states (so machine speed does not change
-    the answer); the recovering planner uses it to find which view's plan a
-    failure goes back to, and what else that failure rules out."""
+    or the reason it has no plan where that is cheap to show: a false static
+    goal, a goal literal outside the delete relaxation (as the grounding of
+    ``base`` computes it), kept goal atoms (:mod:`vbp_asp.task.kept`), or an
+    exhausted small state space. Costs one grounding of ``base`` and a search
+    bounded in states (so machine speed does not change the answer); the
+    recovering planner uses it to find which view's plan a failure goes back
+    to, and what else that failure rules out."""
     compiled = compile_task(task, pins)
     if compiled.false_static_goals:
-        return None
+        literal = compiled.false_static_goals[0]
+        return f"goal literal {literal} is false initially and its predicate is static"
     session, ground = base_session(compiled)
-    if session.unreachable_goals(task.goal):
-        return None
+    unreachable = session.unreachable_goals(task.goal)
+    if unreachable:
+        return _unreachable_reason(unreachable[0])
+    kept = refutes_ground(ground)
+    if kept is not None:
+        return kept
     problem = SearchProblem.of(ground)
-    if problem.searchable and \
-            astar(problem, small_task_budget(problem)).status is SearchStatus.UNSOLVABLE:
-        return None
+    if problem.searchable:
+        found = astar(problem, small_task_budget(problem))
+        if found.status is SearchStatus.UNSOLVABLE:
+            return f"no reachable state satisfies the goal (all {found.states} states searched)"
     return ground
 
 

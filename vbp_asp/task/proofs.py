@@ -15,7 +15,7 @@ literals involved for programs):
    action deletes;
 6. a positive goal atom is outside the delete-relaxed fixpoint of the actions
    left once every action that deletes a *kept* goal atom is dropped: one true
-   in ``init`` that no action left adds back (:func:`_kept_goals`).
+   in ``init`` that no action left adds back (:mod:`vbp_asp.task.kept`).
 
 Each is sound because what it rests on holds in every reachable state: static
 atoms keep their ``init`` truth; an invariant is used only after it is proven
@@ -24,8 +24,8 @@ every reachable atom and every applicable action, so an atom it does not
 reach is never true and an atom no reachable action deletes is never made
 false. For 6: a plan that deleted a kept goal atom could not make it true again,
 so no plan uses such an action, and what the relaxation of the others does not
-reach no plan reaches (the argument repeats as the fixpoint shrinks, which is
-how FD's lama-first sees dead ends of this kind). None of them is complete: None means "not proven", never "solvable".
+reach no plan reaches (the argument repeats as the fixpoint shrinks). None of
+them is complete: None means "not proven", never "solvable".
 """
 
 from __future__ import annotations
@@ -34,6 +34,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from vbp_asp.task.invariants import Invariant, synthesize_invariants
+from vbp_asp.task.kept import kept_goal_refutation, kept_reason
 from vbp_asp.task.model import Atom, GroundAction, Literal, Operator, Task
 from vbp_asp.task.reachability import relaxed_reachable
 
@@ -132,59 +133,19 @@ def _kept_goals(task: Task, actions: Sequence[GroundAction]) -> UnsolvabilityPro
             added.update(atom.substitute(binding) for atom in adds)
     if not (deleted & held) - added:
         return None
-    kept: list[Atom] = []
-    left = _bound(task, actions)
-    while True:
-        added = {atom for op in left for atom in op.add_effects}
-        new = [atom for atom in held if atom not in added and atom not in kept]
-        if not any(atom in op.del_effects for op in left for atom in new):
-            return None
-        kept.extend(sorted(new))
-        left = [op for op in left if not any(atom in op.del_effects for atom in kept)]
-        reached, left = _relaxed_fixpoint(task.init, left)
-        for atom in goals:
-            if atom not in reached:
-                return UnsolvabilityProof(
-                    f"goal atom {atom} is unreachable once the actions that delete "
-                    f"{', '.join(map(str, kept))} are dropped: a plan cannot make a "
-                    "deleted kept goal true again (true in init, no action left adds "
-                    "it; delete relaxation)",
-                    (Literal(atom), *(Literal(a) for a in kept)),
-                )
+    operators = _bound(task, actions)
+    found = kept_goal_refutation(task.init, goals, [
+        ([lit.atom for lit in op.preconditions if lit.positive], op.add_effects, op.del_effects)
+        for op in operators])
+    if found is None:
+        return None
+    goal, kept = found
+    return UnsolvabilityProof(kept_reason(goal, kept), (Literal(goal), *map(Literal, kept)))
 
 
 def _bound(task: Task, actions: Sequence[GroundAction]) -> list[Operator]:
     """The operators of ground ``actions``: their preconditions and effects."""
     return [task.action(step.name).bind(step.args) for step in actions]
-
-
-def _relaxed_fixpoint(init: frozenset[Atom], operators: Sequence[Operator]
-                      ) -> tuple[set[Atom], list[Operator]]:
-    """The atoms and operators (of ``operators``) reachable from ``init`` when
-    deletes and negative preconditions are ignored."""
-    reached = set(init)
-    waiting: dict[Atom, list[int]] = {}
-    missing = []
-    ready = []
-    for i, op in enumerate(operators):
-        pre = {lit.atom for lit in op.preconditions if lit.positive} - reached
-        missing.append(len(pre))
-        for atom in pre:
-            waiting.setdefault(atom, []).append(i)
-        if not pre:
-            ready.append(i)
-    applied = []
-    while ready:
-        i = ready.pop()
-        applied.append(i)
-        for atom in operators[i].add_effects:
-            if atom not in reached:
-                reached.add(atom)
-                for j in waiting.pop(atom, ()):
-                    missing[j] -= 1
-                    if not missing[j]:
-                        ready.append(j)
-    return reached, [operators[i] for i in sorted(applied)]
 
 
 def _functional(atom: Atom) -> str:

@@ -40,6 +40,7 @@ from vbp_asp.search.lmcut import INFINITY, fact_levels
 from vbp_asp.solver.prepare import unrefuted_ground
 from vbp_asp.solver.union import relevant_ground
 from vbp_asp.task.ground import GroundTask
+from vbp_asp.task.kept import refutes_ground
 from vbp_asp.task.model import GroundAction, Task
 from vbp_asp.vbp.modify import ActionOffer
 from vbp_asp.vbp.program import ViewProgram, view_program
@@ -54,7 +55,7 @@ Key = tuple[str, frozenset[tuple[str, str]]]
 
 
 def culprit_view(task: Task, failed: View, mode: str, offers: Sequence[ActionOffer]
-                 ) -> tuple[int, ViewProgram | None, GroundTask | None]:
+                 ) -> tuple[int, ViewProgram | None, GroundTask | str]:
     """The view whose plan a proven failure of ``failed`` goes back to
     (backjumping), with ``failed``'s program and ground task under that view's
     offer (for :func:`learned_nogood`).
@@ -65,15 +66,17 @@ def culprit_view(task: Task, failed: View, mode: str, offers: Sequence[ActionOff
     :func:`vbp_asp.solver.prepare.unrefuted_ground`: delete relaxation or a
     small exhausted state space), no plan of views i.. can help: the blame lies
     with an earlier view. The result is the last view i under whose offer
-    ``failed`` is not refuted that way, or -1 when it is refuted under every
-    offer (a proof for the task: view 1's offer restricts nothing).
+    ``failed`` is not refuted that way, or -1 and the reason when it is refuted
+    under every offer (a proof for the task: view 1's offer restricts nothing).
     """
+    reason = ""
     for i in range(len(offers) - 1, -1, -1):
         program = view_program(task, failed, offers[i], mode)
         ground = unrefuted_ground(program.filtered.task, program.pins)
-        if ground is not None:
+        if not isinstance(ground, str):
             return i, program, ground
-    return -1, None, None
+        reason = ground
+    return -1, None, reason
 
 
 def learned_nogood(task: Task, offer: ActionOffer, program: ViewProgram,
@@ -164,11 +167,14 @@ def _allowers(ground: GroundTask, keys: Iterable[Key], kept: dict[str, tuple[str
 def _unreachable(ground: GroundTask, usable: list[int]) -> bool:
     """Whether a goal literal fails in the delete relaxation with only the
     candidates ``usable``: a goal fluent never added, or a fluent the goal wants
-    false that holds initially and is never deleted."""
+    false that holds initially and is never deleted; or whether kept goal atoms
+    refute it (:mod:`vbp_asp.task.kept`)."""
     pres = [ground.pre[i] for i in usable]
     levels = fact_levels(len(ground.fluents), pres, [ground.add[i] for i in usable])(ground.init)
     if any(levels[goal] == INFINITY for goal in ground.goal):
         return True
-    deleted = {fluent for i, pre in zip(usable, pres) if all(levels[f] < INFINITY for f in pre)
-               for fluent in ground.delete[i]}
-    return any(fluent in ground.init and fluent not in deleted for fluent in ground.ngoal)
+    reached = [i for i, pre in zip(usable, pres) if all(levels[f] < INFINITY for f in pre)]
+    deleted = {fluent for i in reached for fluent in ground.delete[i]}
+    if any(fluent in ground.init and fluent not in deleted for fluent in ground.ngoal):
+        return True
+    return refutes_ground(ground, reached) is not None

@@ -279,7 +279,7 @@ def _chain(run: _Run) -> PlanResult:
         if culprit < 0:
             return run.result(Status.UNSOLVABLE, chain, reason=(
                 f"view {k + 1} without MODIFY's restriction (a relaxation of the task): "
-                f"{outcome.reason}"))
+                f"{later}"))
         run.backtracks += 1
         nogoods[culprit].append(frozenset(handed[culprit]) if later is None else learned_nogood(
             task, offers[culprit], programs[culprit], handed[culprit], widest, later))
