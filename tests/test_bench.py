@@ -15,6 +15,7 @@ import pytest
 from vbp_asp.bench.checks import flags, kitchen_targets
 from vbp_asp.bench.meta import parse_options
 from vbp_asp.bench.model import Instance, RunRecord, parse_row, read_records, record_row
+from vbp_asp.bench.mutate import mutation_instances, without_action
 from vbp_asp.bench.report import render, stages_md
 from vbp_asp.bench.run import build_suites, command, plan_runs
 from vbp_asp.bench.run import main as bench_main
@@ -33,6 +34,7 @@ from vbp_asp.cli.main import main as cli_main
 from vbp_asp.errors import OptionError
 from vbp_asp.pddl.loader import load_task, parse_task
 from vbp_asp.task.model import Atom
+from vbp_asp.vbp.catalog import load_catalog
 
 ROOT = Path(__file__).resolve().parent.parent
 CATALOG = ROOT / "domains" / "kitchen" / "catalog.yaml"
@@ -351,3 +353,52 @@ def test_smoke_two_kitchen_goals(tmp_path: Path) -> None:
     assert (out / "report.md").read_text(encoding="utf-8") == report
     if sys.modules.get("matplotlib") is not None:
         assert (out / "plots" / "kitchen-time.png").is_file()
+
+
+def test_mutations_are_seeded_parse_and_remove_what_they_say(tmp_path: Path) -> None:
+    catalog = load_catalog(CATALOG)
+    first = mutation_instances(catalog, None, tmp_path / "a", 8, seed=3)
+    again = mutation_instances(catalog, None, tmp_path / "b", 8, seed=3)
+    assert [i.key for i in first] == [i.key for i in again]
+    assert [Path(i.problem).read_text() for i in first] == [Path(i.problem).read_text()
+                                                           for i in again]
+    schemas = {a.name for a in load_task(catalog.scene.domain_path,
+                                         catalog.scene.problem_path).actions}
+    dropped_schema = 0
+    for instance in first:
+        goal, changes = Path(instance.problem).read_text().split("\n", 1)[0][2:].split(": ")
+        entry = next(e for e in catalog.entries if e.id == goal)
+        original = catalog.task_for(entry)
+        task = load_task(instance.domain, instance.problem)
+        gone_schemas = schemas - {a.name for a in task.actions}
+        gone_atoms = original.init - task.init
+        assert changes.split(", ") == [*(f"-{s}" for s in gone_schemas),
+                                   *(f"-{a}" for a in sorted(gone_atoms))]
+        assert 1 <= len(gone_atoms) <= 3 and task.goal == original.goal
+        assert instance.expect == "" and instance.group == goal
+        dropped_schema += bool(gone_schemas)
+    assert 0 < dropped_schema < 8
+
+
+def test_without_action_matches_parentheses_outside_comments() -> None:
+    text = textwrap.dedent("""\
+        (define (domain d)
+          ; (:action b is mentioned in a comment (
+          (:action a :parameters () :precondition (p) :effect (q)) ; a closes here (
+          (:action b :parameters () :effect (and (p) ; not ) yet
+                                               (not (q))))
+          (:action bb :parameters () :effect (p)))
+        """)
+    lines = text.splitlines(keepends=True)
+    assert without_action(text, "b") == "".join([*lines[:3], "  \n", lines[5]])
+    with pytest.raises(ValueError):
+        without_action(text, "c")
+
+
+def test_the_mutations_suite_reports_against_fast_downward_answers(tmp_path: Path) -> None:
+    options = parse_options(["--suite", "mutations", "--mutations", "2", "--configs", "OSO",
+                             "--no-fd", "--out", str(tmp_path)])
+    assert options is not None and options.mutations == 2 and options.mutation_seed == 0
+    [(instances, configs)] = build_suites(options)
+    assert [i.suite for i in instances] == ["mutations"] * 2 and configs == ["OSO"]
+    assert parse_options(["--suite", "all", "--no-fd"]).suites == {"kitchen", "ipc", "scaling"}

@@ -30,6 +30,8 @@ from vbp_asp.bench.suites import IPC_SETS, check_file, default_catalog, default_
 from vbp_asp.errors import OptionError
 
 SUITES = ("kitchen", "ipc", "scaling")
+#: Suites run only when named (``--suite all`` is the three above).
+EXTRA_SUITES = ("mutations",)
 SCALE_CONFIGS = ("OSO", "SSO", "S", "lama-first")
 SCALE_GOALS = ("4", "1", "3", "0+2")
 SCALE_TYPES = ("a_food", "a_tea_bag", "a_container")
@@ -55,6 +57,8 @@ class BenchOptions:
     scale_max: int = 4
     scale_types: tuple[str, ...] = SCALE_TYPES
     scale_configs: tuple[str, ...] = SCALE_CONFIGS
+    mutations: int = 20
+    mutation_seed: int = 0
     plan_args: tuple[str, ...] = field(default=())
     report_only: bool = False
     quiet: bool = False
@@ -81,7 +85,7 @@ _count = whole_number(1)
 
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="vbp-asp bench", description="vbp-asp and Fast Downward side by side.")
-    p.add_argument("--suite", default="kitchen", choices=(*SUITES, "all"),
+    p.add_argument("--suite", default="kitchen", choices=(*SUITES, *EXTRA_SUITES, "all"),
                    help="kitchen catalog (Table II), IPC instances, grown kitchen scenes, or all "
                         "(default kitchen)")
     p.add_argument("--catalog", default=None, help="goal catalog (default: domains/kitchen)")
@@ -115,6 +119,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scale-configs", default=None,
                    help="configurations of the scaling suite (default: those of --configs "
                         f"and lama-first, else {','.join(SCALE_CONFIGS)})")
+    p.add_argument("--mutations", type=_count, default=20,
+                   help="tasks of the mutations suite: catalog goals with a schema and/or "
+                        "initial atoms removed (default 20)")
+    p.add_argument("--mutation-seed", type=whole_number(0), default=0,
+                   help="seed of the mutations suite (default 0)")
     p.add_argument("--plan-args", default="", metavar="'ARGS'",
                    help="extra options for every 'vbp-asp plan' run")
     p.add_argument("--report-only", action="store_true",
@@ -176,7 +185,7 @@ def parse_options(argv: Sequence[str]) -> BenchOptions | None:
         raise OptionError("--configs: give at least one mode string")
     driver = find_fd_driver() if args.fd else None
     catalog = args.catalog or default_catalog()
-    if suites & {"kitchen", "scaling"}:
+    if suites & {"kitchen", "scaling", "mutations"}:
         if catalog is None:
             raise OptionError("no goal catalog found: give --catalog FILE")
         check_file(catalog, "--catalog")
@@ -195,7 +204,7 @@ def parse_options(argv: Sequence[str]) -> BenchOptions | None:
         ipc_dir=ipc_dir, ipc_sets=IPC_SETS if args.ipc_set == "both" else (args.ipc_set,),
         scale_goals=scale_goals, scale_max=args.scale_max,
         scale_types=_split(args.scale_types), scale_configs=scale_configs,
-        plan_args=plan_args, report_only=args.report_only,
+        mutations=args.mutations, mutation_seed=args.mutation_seed, plan_args=plan_args, report_only=args.report_only,
         quiet=args.quiet)
 
 

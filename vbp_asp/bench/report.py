@@ -117,14 +117,21 @@ def kitchen_md(cells: Mapping[CellKey, Cell], configs: Sequence[str],
     return "\n".join(out)
 
 
+def _solvable(row: Mapping[str, Cell]) -> bool:
+    expect = next(iter(row.values())).expect
+    return expect == "solvable" or (not expect and any(c.has_plan for c in row.values()))
+
+
 def summary_md(rows: Mapping[str, Mapping[str, Cell]], columns: Sequence[str]) -> str:
     """Per configuration: goals answered as expected, costs vs lama-first, median times.
 
     Median wall time is over the goals expected solvable, a goal without a plan
     counting as infinitely slow (so a median of ``inf`` means half were not solved).
+    A goal without an expectation (a mutated task) counts as solvable when some
+    configuration has a plan for it.
     """
     body = []
-    solvable = [g for g, r in rows.items() if next(iter(r.values())).expect == "solvable"]
+    solvable = [g for g, r in rows.items() if _solvable(r)]
     unsolvable = [g for g in rows if g not in solvable]
     for config in columns:
         cells = {g: r.get(config) for g, r in rows.items()}
@@ -347,6 +354,10 @@ def render(records: Sequence[RunRecord], meta: Mapping[str, Any],
     scaling = scaling_md(cells, configs)
     if scaling:
         out += ["", "## Scaling (kitchen scene grown k times; cost (wall s))", "", scaling]
+    mutations = kitchen_md(cells, configs, suite="mutations")
+    if mutations:
+        out += ["", "## Mutated catalog goals (a schema and/or initial atoms removed; "
+                "the first line of each problem says which)", "", mutations]
     derived = derived_md(cells)
     if derived:
         out += ["", "## Derived views (--views auto)", "", derived]

@@ -2,7 +2,7 @@
 
 ::
 
-    vbp-asp bench [--suite kitchen|ipc|scaling|all] [--catalog FILE]
+    vbp-asp bench [--suite kitchen|ipc|scaling|mutations|all] [--catalog FILE]
                   [--configs S,O,SSS,OOO,OSO,SSO] [--fd/--no-fd] [--timeout 20]
                   [--repeat N] [--only ids] [--out DIR] [--report-only] ...
     python -m vbp_asp.bench ...                      # the same
@@ -15,7 +15,7 @@ drift hits all alike. Each plan is validated again on the full task.
 
 Output in ``--out`` (default ``bench-out/``): ``runs.csv`` (every run, written as
 it happens), ``meta.json`` (machine, versions, command), ``report.md`` (the
-paper's Table II layout, ratios, targets, profiles, IPC and scaling tables),
+paper's Table II layout, ratios, targets, profiles, IPC, scaling and mutation tables),
 ``plots/*.png`` (when matplotlib is installed) and ``problems/`` (the exported
 PDDL problems, so any planner can rerun them). ``--report-only`` rebuilds the
 report and plots from an existing ``runs.csv``.
@@ -51,7 +51,9 @@ from vbp_asp.bench.plot import make_plots
 from vbp_asp.bench.report import render
 from vbp_asp.bench.runners import RunSettings, run_config
 from vbp_asp.bench.stats import aggregate, ordered
-from vbp_asp.bench.suites import ipc_instances, kitchen_instances, scaling_instances
+from vbp_asp.bench.mutate import mutation_instances
+from vbp_asp.bench.suites import (catalog_views_path, ipc_instances, kitchen_instances,
+                                 scaling_instances)
 from vbp_asp.errors import INPUT_ERROR_EXIT, OptionError, SourcePos, VbpError
 from vbp_asp.pddl.loader import load_task
 from vbp_asp.task.model import Task
@@ -85,7 +87,7 @@ def build_suites(options: BenchOptions) -> list[tuple[list[Instance], list[str]]
     suites: list[tuple[list[Instance], list[str]]] = []
     fd = list(options.fd_configs)
     catalog = None
-    if options.suites & {"kitchen", "scaling"}:
+    if options.suites & {"kitchen", "scaling", "mutations"}:
         catalog = load_catalog(options.catalog)
         for config in (*options.configs, *options.scale_configs):
             if uses_views(config):
@@ -118,6 +120,11 @@ def build_suites(options: BenchOptions) -> list[tuple[list[Instance], list[str]]
             suites.append((scaling_instances(options.catalog, out / "scaling", goals,
                                              options.scale_max, options.scale_types, catalog),
                            [*scale_fd, *scale_vbp]))
+    if "mutations" in options.suites and catalog is not None:
+        suites.append((mutation_instances(catalog, catalog_views_path(options.catalog),
+                                          out / "mutations", options.mutations,
+                                          options.mutation_seed),
+                       [*fd, *options.configs]))
     return suites
 
 
