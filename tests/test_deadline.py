@@ -136,10 +136,10 @@ def test_the_heartbeat_speaks_when_stderr_is_quiet() -> None:
         while not lines and time.monotonic() < deadline:
             time.sleep(0.01)
         assert lines and lines[0].startswith("... view 1/3: horizon 8, best cost 30 (")
-        beat.said(next_view=2)
+        beat.event(SolverEvent("view", 2, None, 0.4))
         assert beat.line().startswith("... view 2/3: no horizon yet, no plan yet")
-        beat.said(next_view=9)
-        assert beat.view == 3
+        beat.event(SolverEvent("view", 1, None, 0.5))  # a backtrack: view 1 again
+        assert beat.line().startswith("... view 1/3: no horizon yet")
     count = len(lines)
     time.sleep(0.2)
     assert len(lines) <= count + 1  # stopped on leaving the block

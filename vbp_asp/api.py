@@ -58,8 +58,9 @@ def plan(
     interactive caller sees the abstract plan first; ``on_plan`` with each
     complete, validated plan as soon as it exists, each cheaper than the last
     (the run is anytime: a caller may stop waiting and keep the last);
-    ``on_event`` with the solver's progress inside a view (a horizon begun, a
-    better plan of the view), for a progress display.
+    ``on_event`` with the start of each view the chain solves (kind "view")
+    and the solver's progress inside it (a horizon begun, a better plan of the
+    view), for a progress display.
     OptionError if clingo refuses ``clingo_args``.
     """
     check_clingo_arguments(clingo_args)

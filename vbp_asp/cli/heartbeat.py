@@ -1,9 +1,10 @@
 """The progress line of a long view: ``plan`` is never silent for more than a few seconds.
 
 The per-view line comes when a view ends, and a view can take a while (a long
-horizon, a grounding, a proof). :class:`Heartbeat` keeps what the solver last
-reported (``SolverEvent``: the horizon being solved, the view's best cost so
-far) and a daemon thread prints it on stderr whenever ``PROGRESS_SECONDS``
+horizon, a grounding, a proof). :class:`Heartbeat` keeps what the planner and
+the solver last reported (``SolverEvent``: the view the chain is in, which a
+backtrack takes back to an earlier one; the horizon being solved, the view's
+best cost so far) and a daemon thread prints it on stderr whenever ``PROGRESS_SECONDS``
 passed without another line::
 
     ... view 2/3: horizon 14, best cost 30 (12.4s)
@@ -47,16 +48,17 @@ class Heartbeat:
         self._stop.set()
 
     def event(self, event: SolverEvent) -> None:
-        """A solver event of the current view."""
+        """A view begins (kind "view"), or a solver event of the current view."""
+        if event.kind == "view":
+            self.view, self.horizon, self.cost = event.horizon, None, None
+            return
         self.horizon = event.horizon
         if event.cost is not None:
             self.cost = event.cost
 
-    def said(self, next_view: int | None = None) -> None:
-        """Another line was printed (``next_view``: a view ended, the next begins)."""
+    def said(self) -> None:
+        """Another line was printed."""
         self._spoke = time.monotonic()
-        if next_view is not None:
-            self.view, self.horizon, self.cost = min(next_view, self.view_count), None, None
 
     def line(self) -> str:
         horizon = "no horizon yet" if self.horizon is None else f"horizon {self.horizon}"

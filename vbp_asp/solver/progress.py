@@ -17,7 +17,9 @@ log = logging.getLogger("vbp_asp.solver.solve")
 
 @dataclass(frozen=True)
 class SolverEvent:
-    """Progress: ``kind`` is "horizon" (about to solve it), "plan" (a better plan),
+    """Progress: ``kind`` is "view" (the chain starts a view, ``horizon`` = its
+    number; from the view-based planner only), "horizon" (about to solve it),
+    "plan" (a better plan),
     "probe" (mode O asks mode S for a first plan), "state-search" (mode O's
     state-space search found the minimal cost, ``horizon`` = the steps of a plan
     of that cost) or "zero-relaxation" (mode O's proof attempt with zero-cost

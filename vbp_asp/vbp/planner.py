@@ -68,7 +68,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
-from vbp_asp.solver.progress import EventCallback
+from vbp_asp.solver.progress import EventCallback, SolverEvent
 from vbp_asp.solver.solve import solve
 from vbp_asp.task.model import GroundAction, Nogoods, Task
 from vbp_asp.task.proofs import analyse_goal
@@ -128,6 +128,8 @@ class _Run:
                    nogoods: Nogoods) -> tuple[ViewProgram, ViewResult]:
         """FILTER, MODIFY's pins and the nogoods for ``view``; solve it; record it."""
         began = time.monotonic()
+        if self.on_event is not None:
+            self.on_event(SolverEvent("view", view.index, None, began - self.started))
         mode = self.modes[view.index - 1]
         program = view_program(self.task, view, offer, mode, nogoods)
         later = view.index < len(self.spec.views)
