@@ -30,8 +30,8 @@ MISSES: dict[tuple[str, str], str] = {}
 #: Proven optima (seq-opt-lmcut, the folder's README) that the default chain
 #: reaches where view 1 ties the toaster with the lidded grill.
 GRILL_OPTIMA = {"toast": 8, "salty_toast": 15, "two_toasts": 13, "breadcrumbs": 10}
-# (toast+hot_milk reaches 16 too on a quiet machine, 19 under load: mode S's
-# improvement budget is in seconds, so it is left out here.)
+# (toast+hot_milk gets 19, idle or loaded, against the optimum 16: view 2 picks
+# the grill from view 1's union, and the lid's open and close are view 3's.)
 
 
 def entries(expect: str) -> list[tuple[str, str]]:
