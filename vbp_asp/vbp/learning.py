@@ -40,7 +40,6 @@ from vbp_asp.search.lmcut import INFINITY, fact_levels
 from vbp_asp.solver.prepare import unrefuted_ground
 from vbp_asp.solver.union import relevant_ground
 from vbp_asp.task.ground import GroundTask
-from vbp_asp.task.kept import refutes_ground
 from vbp_asp.task.model import GroundAction, Task
 from vbp_asp.vbp.modify import ActionOffer
 from vbp_asp.vbp.program import ViewProgram, view_program
@@ -167,14 +166,13 @@ def _allowers(ground: GroundTask, keys: Iterable[Key], kept: dict[str, tuple[str
 def _unreachable(ground: GroundTask, usable: list[int]) -> bool:
     """Whether a goal literal fails in the delete relaxation with only the
     candidates ``usable``: a goal fluent never added, or a fluent the goal wants
-    false that holds initially and is never deleted; or whether kept goal atoms
-    refute it (:mod:`vbp_asp.task.kept`)."""
+    false that holds initially and is never deleted. (Kept goal atoms,
+    :mod:`vbp_asp.task.kept`, would refute more, but cost a fixpoint per check
+    wherever goals hold initially: IPC parking with views, 722 checks, 6 s.)"""
     pres = [ground.pre[i] for i in usable]
     levels = fact_levels(len(ground.fluents), pres, [ground.add[i] for i in usable])(ground.init)
     if any(levels[goal] == INFINITY for goal in ground.goal):
         return True
-    reached = [i for i, pre in zip(usable, pres) if all(levels[f] < INFINITY for f in pre)]
-    deleted = {fluent for i in reached for fluent in ground.delete[i]}
-    if any(fluent in ground.init and fluent not in deleted for fluent in ground.ngoal):
-        return True
-    return refutes_ground(ground, reached) is not None
+    deleted = {fluent for i, pre in zip(usable, pres) if all(levels[f] < INFINITY for f in pre)
+               for fluent in ground.delete[i]}
+    return any(fluent in ground.init and fluent not in deleted for fluent in ground.ngoal)
