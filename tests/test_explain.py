@@ -151,16 +151,24 @@ def test_a_goal_without_a_proof_in_time_is_not_explained() -> None:
         assert found.status is Status.TIMEOUT and not found.conflict
 
 
+GRILL_TOASTS = ROOT / "domains" / "kitchen" / "variants" / "grill_toasts"
+
+
+def explained_soft_toast(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> list[str]:
+    """``vbp-asp explain`` on grill_toasts' soft_toast (exported first): its lines."""
+    assert main(["catalog", str(GRILL_TOASTS / "catalog.yaml"), "--export", str(tmp_path),
+                 "-q", "--only", "soft_toast"]) == 0
+    capsys.readouterr()
+    args = ["explain", str(GRILL_TOASTS / "domain.pddl"), str(tmp_path / "soft_toast.pddl"), "-q"]
+    assert main(args) == 10
+    return capsys.readouterr().out.splitlines()
+
+
 def test_a_kept_goal_atom_explains_soft_toast_at_once(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """grill_toasts' soft_toast: the goal analysis proves it (the toaster deletes
     the soft the goal keeps, and then nothing browns the bread)."""
-    variant = ROOT / "domains" / "kitchen" / "variants" / "grill_toasts"
-    assert main(["catalog", str(variant / "catalog.yaml"), "--export", str(tmp_path), "-q",
-                 "--only", "soft_toast"]) == 0
-    args = ["explain", str(variant / "domain.pddl"), str(tmp_path / "soft_toast.pddl"), "-q"]
-    assert main(args) == 10
-    lines = capsys.readouterr().out.splitlines()
+    lines = explained_soft_toast(tmp_path, capsys)
     assert lines[0] == "unsolvable: (brown white_bread) and (soft white_bread) cannot both hold"
     assert lines[1].startswith("proof: goal atom (brown white_bread) is unreachable once the "
                                "actions that delete (soft white_bread) are dropped")
@@ -176,18 +184,13 @@ def test_a_view_that_has_no_plan_proves_the_goal_unsolvable(
     reaches together."""
     from vbp_asp.task import proofs
     monkeypatch.setattr(proofs, "_kept_goals", lambda task, actions: None)
-    variant = ROOT / "domains" / "kitchen" / "variants" / "grill_toasts"
-    assert main(["catalog", str(variant / "catalog.yaml"), "--export", str(tmp_path), "-q",
-                 "--only", "soft_toast"]) == 0
-    args = ["explain", str(variant / "domain.pddl"), str(tmp_path / "soft_toast.pddl"), "-q"]
-    assert main(args) == 10
-    lines = capsys.readouterr().out.splitlines()
+    lines = explained_soft_toast(tmp_path, capsys)
     assert lines[0] == ("unsolvable: (hot white_bread) and (brown white_bread) and "
                         "(soft white_bread) cannot all hold")
     assert lines[1].startswith("proof: view 1 (") and "a relaxation of the task, has no plan" in lines[1]
     assert lines[2] == "unsolvable: (brown white_bread) and (soft white_bread) cannot both hold"
     assert lines[-1].startswith("minimal: ")
-    task = load_task(variant / "domain.pddl", tmp_path / "soft_toast.pddl")
+    task = load_task(GRILL_TOASTS / "domain.pddl", tmp_path / "soft_toast.pddl")
     assert not solvable_by_search(with_goal(task, tuple(
         lit for lit in task.goal if lit.atom.predicate in ("brown", "soft"))))
 
