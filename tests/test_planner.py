@@ -95,9 +95,12 @@ def test_view_one_commitment_that_cannot_be_refined_is_failed_not_unsolvable() -
 @pytest.mark.parametrize("modes", ["OO", "SS", "OS", "SO"])
 def test_the_recovering_chain_backtracks_to_the_heater_that_can_be_switched_on(modes) -> None:
     task, views = heaters()
-    seen = []
+    seen, events = [], []
     result = plan_task(task, views, PlanOptions(modes=modes, alternatives=0),
-                       on_view=seen.append)
+                       on_view=seen.append, on_event=events.append)
+    # each view of the chain is announced as it starts, view 1 again after the backtrack
+    assert [e.horizon for e in events if e.kind == "view"] == [
+        r.index for r in seen if r.bound is None]
     # every view O: the chain (in mode S) gives the incumbent, then its
     # optimum is proven through the views (tests/test_optimum.py)
     proof = [r for r in seen if r.bound is not None]
