@@ -288,18 +288,23 @@ def test_a_kept_goal_atom_rules_out_its_deleters_until_the_goal_is_unreachable()
 
 def test_the_kept_goal_argument_on_a_ground_task() -> None:
     # the bread task numbered: 0 soft, 1 clean, 2 brown, 3 crumbs; toast, grill, wash, spill
-    ground = GroundTask(
-        fluents=tuple(Atom(p, (o,)) for p, o in [("soft", "bread"), ("clean", "plate"),
-                                                 ("brown", "bread"), ("crumbs", "x")]),
-        actions=tuple(GroundAction(n) for n in ("toast", "grill", "wash", "spill")),
-        pre=((), (), (3,), ()), npre=((),) * 4, add=((2, 3), (2,), (1,), (3,)),
-        delete=((0,), (1,), (), ()), cost=(1,) * 4, init=(0, 1), goal=(0, 1, 2))
-    assert refutes_ground(ground, [0, 1, 2]) == (
+    actions = {"toast": ((), (2, 3), (0,)), "grill": ((), (2,), (1,)), "wash": ((3,), (1,), ()),
+               "spill": ((), (3,), ())}
+
+    def ground(*names: str) -> GroundTask:
+        pre, add, delete = zip(*(actions[n] for n in names))
+        return GroundTask(
+            fluents=tuple(Atom(p, (o,)) for p, o in [("soft", "bread"), ("clean", "plate"),
+                                                     ("brown", "bread"), ("crumbs", "x")]),
+            actions=tuple(GroundAction(n) for n in names), pre=pre, npre=((),) * len(names),
+            add=add, delete=delete, cost=(1,) * len(names), init=(0, 1), goal=(0, 1, 2))
+
+    assert refutes_ground(ground("toast", "grill", "wash")) == (
         "goal atom (brown bread) is unreachable once the actions that delete (soft bread), "
         "(clean plate) are dropped: a plan cannot make a deleted kept goal true again (true in "
         "init, no action left adds it; delete relaxation)")
-    assert refutes_ground(ground) is None  # spill makes crumbs: grill, spill, wash
-    assert refutes_ground(ground, [2, 3]) is None  # nothing deletes a goal: not this argument
+    assert refutes_ground(ground("toast", "grill", "wash", "spill")) is None  # grill, spill, wash
+    assert refutes_ground(ground("wash", "spill")) is None  # nothing deletes a goal
 
 
 def test_invariant_text() -> None:

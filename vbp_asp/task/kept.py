@@ -84,19 +84,18 @@ def relaxed_fixpoint(init: Collection[F], actions: Sequence[Effects]
     return reached, [actions[i] for i in sorted(applied)]
 
 
-def refutes_ground(ground: GroundTask, usable: Sequence[int] | None = None) -> str | None:
-    """Why ``ground`` (its STRIPS candidates, or only those numbered ``usable``)
-    has no plan by the kept-goal argument, for people; None when it does not
-    refute it (and always for conditional effects or derived atoms)."""
+def refutes_ground(ground: GroundTask) -> str | None:
+    """Why ``ground`` (its STRIPS candidates, all relaxed-reachable) has no plan
+    by the kept-goal argument, for people; None when it does not refute it (and
+    always for conditional effects or derived atoms)."""
     if not ground.strips:
         return None
-    numbers = range(len(ground.actions)) if usable is None else usable
     init = set(ground.init)
     held = {goal for goal in ground.goal if goal in init}
-    if not held or not any(held.intersection(ground.delete[i]) for i in numbers):
+    if not held or not any(held.intersection(deletes) for deletes in ground.delete):
         return None
-    found = kept_goal_refutation(init, ground.goal, [
-        (ground.pre[i], ground.add[i], ground.delete[i]) for i in numbers])
+    found = kept_goal_refutation(init, ground.goal,
+                                 list(zip(ground.pre, ground.add, ground.delete)))
     if found is None:
         return None
     goal, kept = found
