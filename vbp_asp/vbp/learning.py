@@ -168,7 +168,8 @@ def _unreachable(ground: GroundTask, usable: list[int]) -> bool:
     candidates ``usable``: a goal fluent never added, or a fluent the goal wants
     false that holds initially and is never deleted. (Kept goal atoms,
     :mod:`vbp_asp.task.kept`, would refute more, but cost a fixpoint per check
-    wherever goals hold initially: IPC parking with views, 722 checks, 6 s.)"""
+    wherever goals hold initially: IPC parking with views, 722 checks and 6.3 s
+    in its first two failures.)"""
     pres = [ground.pre[i] for i in usable]
     levels = fact_levels(len(ground.fluents), pres, [ground.add[i] for i in usable])(ground.init)
     if any(levels[goal] == INFINITY for goal in ground.goal):
