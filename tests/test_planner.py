@@ -98,9 +98,9 @@ def test_the_recovering_chain_backtracks_to_the_heater_that_can_be_switched_on(m
     seen, events = [], []
     result = plan_task(task, views, PlanOptions(modes=modes, alternatives=0),
                        on_view=seen.append, on_event=events.append)
-    # each view of the chain is announced as it starts, view 1 again after the backtrack
-    assert [e.horizon for e in events if e.kind == "view"] == [
-        r.index for r in seen if r.bound is None]
+    # each view is announced as it starts: view 1 again after the backtrack, and
+    # the views of the proof of the optimum (mode OO)
+    assert [e.horizon for e in events if e.kind == "view"] == [r.index for r in seen]
     # every view O: the chain (in mode S) gives the incumbent, then its
     # optimum is proven through the views (tests/test_optimum.py)
     proof = [r for r in seen if r.bound is not None]

@@ -17,8 +17,9 @@ log = logging.getLogger("vbp_asp.solver.solve")
 
 @dataclass(frozen=True)
 class SolverEvent:
-    """Progress: ``kind`` is "view" (the chain starts a view, ``horizon`` = its
-    number; from the view-based planner only), "horizon" (about to solve it),
+    """Progress: ``kind`` is "view" (the view-based planner starts a view of its
+    chain or of its proof of the optimum, ``horizon`` = its number), "horizon"
+    (about to solve it),
     "plan" (a better plan),
     "probe" (mode O asks mode S for a first plan), "state-search" (mode O's
     state-space search found the minimal cost, ``horizon`` = the steps of a plan

@@ -43,6 +43,7 @@ from dataclasses import dataclass, field, replace
 
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status
+from vbp_asp.solver.progress import EventCallback, SolverEvent
 from vbp_asp.solver.solve import solve
 from vbp_asp.solver.union import Union, cost_outside, relevant_ground, union_within
 from vbp_asp.task.model import GroundAction, Task
@@ -83,21 +84,32 @@ class _Prover:
     solver: SolverOptions
     deadline: float | None
     on_view: Callable[[ViewResult], None]
-    #: Seconds the proof had when it began (0: no deadline).
+    on_event: EventCallback | None = None
+    #: Seconds the proof had when it began (0: no deadline), and when that was.
     budget: float = field(init=False, default=0.0)
+    started: float = field(init=False, default=0.0)
 
     def __post_init__(self) -> None:
-        self.budget = 0.0 if self.deadline is None else max(0.0, self.deadline - time.monotonic())
+        self.started = time.monotonic()
+        self.budget = 0.0 if self.deadline is None else max(0.0, self.deadline - self.started)
 
     def left(self, share: float = 1.0) -> float | None:
         return None if self.deadline is None else \
             share * max(0.0, self.deadline - time.monotonic())
 
+    def begin(self, view: View) -> float:
+        """The time ``view`` starts, announced as a "view" event."""
+        began = time.monotonic()
+        if self.on_event is not None:
+            self.on_event(SolverEvent("view", view.index, None, began - self.started))
+        return began
+
     def optimum(self, program: ViewProgram, share: float = 1.0) -> SolveOutcome:
         """The view's plan of minimal cost under its pins, in mode O."""
-        return solve(program.filtered.task, "O", pins=program.pins, options=replace(
-            self.solver, timeout=self.left(share), goal_analysis=False, s_fallback=False,
-            refined_later=False, pin_alternatives=False))
+        return solve(program.filtered.task, "O", pins=program.pins, on_event=self.on_event,
+                     options=replace(self.solver, timeout=self.left(share), goal_analysis=False,
+                                     s_fallback=False, refined_later=False,
+                                     pin_alternatives=False))
 
     def record(self, view: View, program: ViewProgram, outcome: SolveOutcome,
                began: float, bound: int) -> None:
@@ -122,10 +134,12 @@ class _Prover:
 
 
 def prove_optimum(task: Task, spec: ViewSpec, incumbent: int, solver: SolverOptions,
-                  deadline: float | None, on_view: Callable[[ViewResult], None]) -> Proof:
+                  deadline: float | None, on_view: Callable[[ViewResult], None],
+                  on_event: EventCallback | None = None) -> Proof:
     """Prove ``incumbent`` optimal for ``task`` or find the optimum (module
-    docstring); ``on_view`` gets one record per view solved."""
-    prover = _Prover(task, spec, incumbent, solver, deadline, on_view)
+    docstring); ``on_view`` gets one record per view solved, ``on_event`` the
+    start of each view and the solver's progress in it."""
+    prover = _Prover(task, spec, incumbent, solver, deadline, on_view, on_event)
     full = view_program(task, spec.views[-1], initial_offer(task), "O")
     ground = relevant_ground(full.filtered.task, full.pins)
     bindings = [full.filtered.bind(action) for action in ground.actions]
@@ -133,7 +147,7 @@ def prove_optimum(task: Task, spec: ViewSpec, incumbent: int, solver: SolverOpti
     for view in spec.views[:-1]:
         if prover.out_of_time():
             return prover.unfinished(f"out of time before view {view.index}")
-        began = time.monotonic()
+        began = prover.begin(view)
         program = view_program(task, view, offer, "O")
         allows = _Allows(offer)
         allowed = [i for i, (action, binding) in enumerate(zip(ground.actions, bindings))
@@ -177,8 +191,8 @@ def prove_optimum(task: Task, spec: ViewSpec, incumbent: int, solver: SolverOpti
 
 def _last_view(prover: _Prover, offer: ActionOffer) -> Proof:
     """The last view (every predicate) in mode O under the unions' pins."""
-    began = time.monotonic()
     view = prover.spec.views[-1]
+    began = prover.begin(view)
     program = view_program(prover.task, view, offer, "O")
     outcome = prover.optimum(program)
     prover.record(view, program, outcome, began, prover.incumbent - 1)

@@ -296,7 +296,7 @@ def _proved(run: _Run, result: PlanResult) -> PlanResult:
     timeout = run.options.timeout
     deadline = None if timeout is None else run.started + PROOF_SHARE * timeout
     proof = prove_optimum(run.task, run.spec, result.cost, run.options.solver, deadline,
-                          lambda record: run._report(record, None))
+                          lambda record: run._report(record, None), run.on_event)
     if proof.plan:
         result = _final(run, SolveOutcome(Status.SOLVED, plan=proof.plan, cost=proof.cost),
                         run.attempts[before:])
