@@ -91,9 +91,10 @@ def test_the_nogood_is_the_plan_where_nothing_else_keeps_the_failure() -> None:
     first, second = views.views
     view1 = view_program(task, first, initial_offer(task), "O")
     plan = (GroundAction("use_heater", ("cheap", "pot")),)
-    culprit, widest, later = culprit_view(task, second, "O", [initial_offer(task)])
-    assert culprit == 0 and widest is not None and later is not None
-    nogood = learned_nogood(task, initial_offer(task), view1, plan, widest, later)
+    culprit = culprit_view(task, second, "O", [initial_offer(task)])
+    assert culprit.index == 0 and culprit.program is not None and culprit.ground is not None
+    nogood = learned_nogood(task, initial_offer(task), view1, plan, culprit.program,
+                            culprit.ground)
     assert nogood == frozenset(plan)
 
 

@@ -35,6 +35,7 @@ of learning, the goal in 2.4 s instead of 15.8 s).
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 
 from vbp_asp.search.lmcut import INFINITY, fact_levels
 from vbp_asp.solver.prepare import unrefuted_ground
@@ -53,8 +54,20 @@ LEARNING_WORK = 2_000_000
 Key = tuple[str, frozenset[tuple[str, str]]]
 
 
-def culprit_view(task: Task, failed: View, mode: str, offers: Sequence[ActionOffer]
-                 ) -> tuple[int, ViewProgram | None, GroundTask | str]:
+@dataclass(frozen=True)
+class Culprit:
+    """Where a proven failure of a later view goes back to (:func:`culprit_view`):
+    view ``index`` (0-based; -1: the failure is refuted under every offer, a
+    proof for the task, and ``reason`` says why), with the failed view's
+    ``program`` and ``ground`` task under that view's offer."""
+
+    index: int
+    program: ViewProgram | None = None
+    ground: GroundTask | None = None
+    reason: str = ""
+
+
+def culprit_view(task: Task, failed: View, mode: str, offers: Sequence[ActionOffer]) -> Culprit:
     """The view whose plan a proven failure of ``failed`` goes back to
     (backjumping), with ``failed``'s program and ground task under that view's
     offer (for :func:`learned_nogood`).
@@ -62,20 +75,20 @@ def culprit_view(task: Task, failed: View, mode: str, offers: Sequence[ActionOff
     ``offers[i]`` is what view i was offered. Every offer MODIFY derives from a
     plan of view i allows only instances that ``offers[i]`` allows, so where
     ``failed`` has no plan even under ``offers[i]`` (shown by
-    :func:`vbp_asp.solver.prepare.unrefuted_ground`: delete relaxation or a
-    small exhausted state space), no plan of views i.. can help: the blame lies
-    with an earlier view. The result is the last view i under whose offer
-    ``failed`` is not refuted that way, or -1 and the reason when it is refuted
-    under every offer (a proof for the task: view 1's offer restricts nothing).
+    :func:`vbp_asp.solver.prepare.unrefuted_ground`: delete relaxation, kept
+    goal atoms or a small exhausted state space), no plan of views i.. can
+    help: the blame lies with an earlier view. The result is the last view i
+    under whose offer ``failed`` is not refuted that way, or -1 with the reason
+    when it is refuted under every offer (view 1's offer restricts nothing).
     """
     reason = ""
     for i in range(len(offers) - 1, -1, -1):
         program = view_program(task, failed, offers[i], mode)
         ground = unrefuted_ground(program.filtered.task, program.pins)
         if not isinstance(ground, str):
-            return i, program, ground
+            return Culprit(i, program, ground)
         reason = ground
-    return -1, None, reason
+    return Culprit(-1, reason=reason)
 
 
 def learned_nogood(task: Task, offer: ActionOffer, program: ViewProgram,

@@ -74,7 +74,7 @@ from vbp_asp.task.model import GroundAction, Nogoods, Task
 from vbp_asp.task.proofs import analyse_goal
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.focus import solve_view_task
-from vbp_asp.vbp.learning import culprit_view, learned_nogood
+from vbp_asp.vbp.learning import Culprit, culprit_view, learned_nogood
 from vbp_asp.vbp.modify import ActionOffer, count_pinned, initial_offer, modify
 from vbp_asp.vbp.optimum import prove_optimum
 from vbp_asp.vbp.options import PlanOptions, expand_modes
@@ -274,18 +274,20 @@ def _chain(run: _Run) -> PlanResult:
             return _no_plan(run, views[k], outcome, chain)
         elif k == 0 or run.backtracks >= options.backtracks:
             return _unrestricted(run, views[k], outcome, chain)
-        culprit, widest, later = culprit_view(task, views[k], run.modes[k], offers[:k]) \
-            if outcome.status is Status.UNSOLVABLE else (k - 1, None, None)
-        if culprit < 0 and best is not None:
+        culprit = culprit_view(task, views[k], run.modes[k], offers[:k]) \
+            if outcome.status is Status.UNSOLVABLE else Culprit(k - 1)
+        j = culprit.index
+        if j < 0 and best is not None:
             return run.kept(best)  # cannot be: a plan exists; the quick proof is not trusted
-        if culprit < 0:
+        if j < 0:
             return run.result(Status.UNSOLVABLE, chain, reason=(
                 f"view {k + 1} without MODIFY's restriction (a relaxation of the task): "
-                f"{later}"))
+                f"{culprit.reason}"))
         run.backtracks += 1
-        nogoods[culprit].append(frozenset(handed[culprit]) if later is None else learned_nogood(
-            task, offers[culprit], programs[culprit], handed[culprit], widest, later))
-        k = culprit
+        widest, later = culprit.program, culprit.ground
+        nogoods[j].append(learned_nogood(task, offers[j], programs[j], handed[j], widest, later)
+                          if widest is not None and later is not None else frozenset(handed[j]))
+        k = j
 
 
 def _proved(run: _Run, result: PlanResult) -> PlanResult:
