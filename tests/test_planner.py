@@ -131,7 +131,10 @@ def test_an_alternative_abstract_plan_as_dear_as_the_best_plan_is_not_refined() 
 
 def test_a_chain_without_backtracks_left_solves_the_full_task_unrestricted() -> None:
     task, views = heaters()
-    result = plan_task(task, views, PlanOptions(modes="SO", backtracks=0))
+    events = []
+    result = plan_task(task, views, PlanOptions(modes="SO", backtracks=0), on_event=events.append)
+    # the full task is announced as the last view (as its record says)
+    assert [e.horizon for e in events if e.kind == "view"] == [1, 2, 2]
     # mode O on the full task: its optimum
     assert result.status is Status.SOLVED_OPTIMALLY and result.cost == 6
     assert "after 0 backtracks" in result.reason

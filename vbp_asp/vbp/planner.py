@@ -153,6 +153,8 @@ class _Run:
     def solve_unrestricted(self) -> ViewResult:
         """The last resort: the full task in the last view's mode, no MODIFY."""
         began = time.monotonic()
+        if self.on_event is not None:  # the last view's number, as its record has
+            self.on_event(SolverEvent("view", len(self.spec.views), None, began - self.started))
         mode = expand_modes(self.options.modes, len(self.spec.views))[-1]  # as asked
         outcome = solve(self.task, mode, options=replace(
             self.options.solver, timeout=self.remaining(), goal_analysis=True,
