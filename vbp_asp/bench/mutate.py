@@ -22,6 +22,8 @@ from pathlib import Path
 
 from vbp_asp.bench.model import Instance
 from vbp_asp.files import read_text, write_atomic
+from vbp_asp.pddl.lexer import tokenize
+from vbp_asp.pddl.sexpr import SList, Source, Word, read_expression
 from vbp_asp.pddl.writer import problem_to_pddl
 from vbp_asp.vbp.catalog import Catalog
 
@@ -60,39 +62,18 @@ def mutation_instances(catalog: Catalog, views: str | None, out_dir: Path, count
 
 
 def without_action(domain_text: str, name: str) -> str:
-    """The domain text without its ``(:action name ...)`` block (comments skipped
-    while the parentheses are matched)."""
-    start = _find_action(domain_text, name)
-    depth = 0
-    i = start
-    while i < len(domain_text):
-        char = domain_text[i]
-        if char == ";":
-            i = domain_text.find("\n", i)
-            if i < 0:
-                break
-        elif char == "(":
-            depth += 1
-        elif char == ")":
-            depth -= 1
-            if depth == 0:
-                return domain_text[:start] + domain_text[i + 1:]
-        i += 1
-    raise ValueError(f"unbalanced action '{name}' in the domain")
-
-
-def _find_action(text: str, name: str) -> int:
-    """Where ``(:action name`` starts outside comments (names compared without case)."""
-    lowered = text.lower()
-    target = name.lower()
-    i = 0
-    while True:
-        i = lowered.find("(:action", i)
-        if i < 0:
-            raise ValueError(f"no action '{name}' in the domain")
-        line_start = lowered.rfind("\n", 0, i) + 1
-        words = lowered[i + len("(:action"):].split(None, 1)
-        if ";" not in lowered[line_start:i] and words and words[0].rstrip(")") == target:
-            return i
-        i += 1
-
+    """The domain text without its ``(:action name ...)`` block, found with the
+    PDDL reader's own tokens (comments skipped, the positions of both
+    parentheses kept)."""
+    root = read_expression(tokenize(domain_text), Source("domain"))
+    for item in root.items:
+        if isinstance(item, SList) and item.head() == ":action" and len(item.items) > 1 \
+                and isinstance(item.items[1], Word) and item.items[1].text == name.lower():
+            lines = domain_text.splitlines(keepends=True)
+            offset = [0]
+            for line in lines:
+                offset.append(offset[-1] + len(line))
+            begin = offset[item.line - 1] + item.col - 1
+            end = offset[item.end.line - 1] + item.end.col
+            return domain_text[:begin] + domain_text[end:]
+    raise ValueError(f"no action '{name}' in the domain")

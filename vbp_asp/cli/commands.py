@@ -30,7 +30,6 @@ from vbp_asp.pddl.planfile import format_plan, parse_plan_positions
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
 from vbp_asp.solver.prepare import ADL_NOTE
-from vbp_asp.solver.progress import SolverEvent
 from vbp_asp.solver.solve import solve
 from vbp_asp.task.validate import validate_plan
 from vbp_asp.vbp.options import PlanOptions, expand_modes
@@ -92,12 +91,13 @@ def run_plan(args: argparse.Namespace) -> int:
     explanation: dict[str, Any] | None = None
     final: list[PlanResult] = []  # the run's own result, once it has one
     programs: list[tuple[ViewProgram, ViewResult]] = []  # for --keep-programs, --report
-    at_view = [1]  # the view being solved (the planner's "view" events)
+    # The view being solved (the planner's "view" events); its count once the views are read.
+    heartbeat = Heartbeat(1, _err)
 
     def expired() -> int:
         if final:
             return _answer(args, final[0], derived, loaded.get("views"), programs=programs)
-        where = (f"the time limit of {args.timeout:g}s ran out in view {at_view[0]} "
+        where = (f"the time limit of {args.timeout:g}s ran out in view {heartbeat.view} "
                  f"while clingo was grounding (grounding cannot be interrupted)")
         if best:
             result = replace(best[-1], status=Status.SOLVED, seconds=time.monotonic() - started,
@@ -128,7 +128,7 @@ def run_plan(args: argparse.Namespace) -> int:
         if keep is not None:
             keep.mkdir(parents=True, exist_ok=True)
 
-        heartbeat = Heartbeat(len(views.views), _err)
+        heartbeat.view_count = len(views.views)
 
         stats = any(a == "--stats" or a.startswith("--stats=") for a in args.clingo_args)
 
@@ -151,14 +151,9 @@ def run_plan(args: argparse.Namespace) -> int:
             if keep is not None or args.report:
                 programs.append((program, record))
 
-        def on_event(event: SolverEvent) -> None:
-            if event.kind == "view":
-                at_view[0] = event.horizon
-            heartbeat.event(event)
-
         with contextlib.nullcontext() if args.quiet else heartbeat:
             result = plan_task(task, views, options, on_view=on_view, on_program=on_program,
-                               on_plan=on_plan, on_event=on_event)
+                               on_plan=on_plan, on_event=heartbeat.event)
         if keep is not None:
             _keep_programs(keep, programs, result)
         if _explains(args, result):

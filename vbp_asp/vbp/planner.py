@@ -124,12 +124,17 @@ class _Run:
     def out_of_time(self) -> bool:
         return self.deadline is not None and time.monotonic() >= self.deadline
 
+    def begin(self, index: int) -> float:
+        """The time view ``index`` starts, announced as a "view" event."""
+        began = time.monotonic()
+        if self.on_event is not None:
+            self.on_event(SolverEvent("view", index, None, began - self.started))
+        return began
+
     def solve_view(self, view: View, offer: ActionOffer,
                    nogoods: Nogoods) -> tuple[ViewProgram, ViewResult]:
         """FILTER, MODIFY's pins and the nogoods for ``view``; solve it; record it."""
-        began = time.monotonic()
-        if self.on_event is not None:
-            self.on_event(SolverEvent("view", view.index, None, began - self.started))
+        began = self.begin(view.index)
         mode = self.modes[view.index - 1]
         program = view_program(self.task, view, offer, mode, nogoods)
         later = view.index < len(self.spec.views)
@@ -152,9 +157,7 @@ class _Run:
 
     def solve_unrestricted(self) -> ViewResult:
         """The last resort: the full task in the last view's mode, no MODIFY."""
-        began = time.monotonic()
-        if self.on_event is not None:  # the last view's number, as its record has
-            self.on_event(SolverEvent("view", len(self.spec.views), None, began - self.started))
+        began = self.begin(len(self.spec.views))  # the last view's number, as its record has
         mode = expand_modes(self.options.modes, len(self.spec.views))[-1]  # as asked
         outcome = solve(self.task, mode, options=replace(
             self.options.solver, timeout=self.remaining(), goal_analysis=True,
