@@ -52,9 +52,11 @@ def test_an_optimization_out_of_conflicts_is_interrupted_not_finished(mode: str)
 
 
 def test_a_first_model_is_sat_whatever_the_budget() -> None:
+    # A budget well above the ~1 000 conflicts the first model takes: a shot
+    # with a budget that finds a model is SAT, not stopped.
     session, _ = session_of(_task(), mode="O")
     session.extend_to(18)
-    shot = session.solve(optimize=False, conflicts=1_000)
+    shot = session.solve(optimize=False, conflicts=10_000)
     assert shot.status is ShotStatus.SAT and shot.model is not None
 
 

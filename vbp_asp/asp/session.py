@@ -194,15 +194,18 @@ class HorizonSession:
     def extend_to(self, horizon: int, deadline: float | None = None) -> bool:
         """Ground the steps up to ``horizon`` and select it (see :meth:`select`).
 
-        With a ``deadline`` (``time.monotonic()`` value) grounding stops between
-        steps once it has passed; then nothing is selected and False is returned.
-        """
+        Each grounder call takes as many new steps as are grounded, plus one: a
+        call's cost grows with the program before it (generated blocksworld-25,
+        40 steps: 10.9 s one per call, 2.6 s in one). With a ``deadline``
+        (``time.monotonic()``) grounding stops between calls once it has passed;
+        then nothing is selected and False is returned."""
         while self.grounded < horizon:
             if deadline is not None and time.monotonic() >= deadline:
                 return False
-            t = self.grounded + 1
-            self._ground([("step", [Number(t)]), ("check", [Number(t)])])
-            self.grounded = t
+            top = min(horizon, 2 * self.grounded + 1)
+            self._ground([part for t in range(self.grounded + 1, top + 1)
+                          for part in (("step", [Number(t)]), ("check", [Number(t)]))])
+            self.grounded = top
         self.select(horizon)
         return True
 
@@ -256,12 +259,9 @@ class HorizonSession:
 
     def _solve(self, optimize: bool, bound: int | None, time_limit: float | None) -> ShotResult:
         config = self._ctl.configuration.solve
-        if optimize:
-            config.opt_mode = "opt" if bound is None else f"opt,{bound}"
-            config.models = "0"
-        else:
-            config.opt_mode = "ignore" if bound is None else f"enum,{bound}"
-            config.models = "1"
+        unbounded, bounded = ("opt", "opt") if optimize else ("ignore", "enum")
+        config.opt_mode = unbounded if bound is None else f"{bounded},{bound}"
+        config.models = "0" if optimize else "1"
         found: list[Model] = []
 
         def on_model(model: clingo.Model) -> None:
