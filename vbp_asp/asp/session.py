@@ -196,7 +196,7 @@ class HorizonSession:
 
         Each grounder call takes as many new steps as are grounded, plus one: a
         call's cost grows with the program before it (generated blocksworld-25,
-        40 steps: 10.9 s one per call, 2.6 s in one). With a ``deadline``
+        40 exists-step steps: 10.8 s one per call, 3.1 s so). With a ``deadline``
         (``time.monotonic()``) grounding stops between calls once it has passed;
         then nothing is selected and False is returned."""
         while self.grounded < horizon:

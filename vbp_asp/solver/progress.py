@@ -18,9 +18,8 @@ log = logging.getLogger("vbp_asp.solver.solve")
 @dataclass(frozen=True)
 class SolverEvent:
     """Progress: ``kind`` is "view" (the view-based planner starts a view of its
-    chain or of its proof of the optimum, ``horizon`` = its number), "horizon"
-    (about to solve it),
-    "plan" (a better plan),
+    chain or of its proof of the optimum, ``horizon`` = its number, see
+    :func:`view_begins`), "horizon" (about to solve it), "plan" (a better plan),
     "probe" (mode O asks mode S for a first plan), "state-search" (mode O's
     state-space search found the minimal cost, ``horizon`` = the steps of a plan
     of that cost) or "zero-relaxation" (mode O's proof attempt with zero-cost
@@ -37,6 +36,15 @@ EventCallback = Callable[[SolverEvent], None]
 
 
 Emit = Callable[[str, int, "int | None"], None]
+
+
+def view_begins(on_event: EventCallback | None, index: int, started: float) -> float:
+    """Now (``time.monotonic()``), announced to ``on_event`` as view ``index``
+    beginning, ``started`` being when the planner's run began."""
+    began = time.monotonic()
+    if on_event is not None:
+        on_event(SolverEvent("view", index, None, began - started))
+    return began
 
 
 class Clock:

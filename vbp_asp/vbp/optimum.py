@@ -43,7 +43,7 @@ from dataclasses import dataclass, field, replace
 
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status
-from vbp_asp.solver.progress import EventCallback, SolverEvent
+from vbp_asp.solver.progress import EventCallback, view_begins
 from vbp_asp.solver.solve import solve
 from vbp_asp.solver.union import Union, cost_outside, relevant_ground, union_within
 from vbp_asp.task.model import GroundAction, Task
@@ -97,13 +97,6 @@ class _Prover:
         return None if self.deadline is None else \
             share * max(0.0, self.deadline - time.monotonic())
 
-    def begin(self, view: View) -> float:
-        """The time ``view`` starts, announced as a "view" event."""
-        began = time.monotonic()
-        if self.on_event is not None:
-            self.on_event(SolverEvent("view", view.index, None, began - self.started))
-        return began
-
     def optimum(self, program: ViewProgram, share: float = 1.0) -> SolveOutcome:
         """The view's plan of minimal cost under its pins, in mode O."""
         return solve(program.filtered.task, "O", pins=program.pins, on_event=self.on_event,
@@ -147,7 +140,7 @@ def prove_optimum(task: Task, spec: ViewSpec, incumbent: int, solver: SolverOpti
     for view in spec.views[:-1]:
         if prover.out_of_time():
             return prover.unfinished(f"out of time before view {view.index}")
-        began = prover.begin(view)
+        began = view_begins(prover.on_event, view.index, prover.started)
         program = view_program(task, view, offer, "O")
         allows = _Allows(offer)
         allowed = [i for i, (action, binding) in enumerate(zip(ground.actions, bindings))
@@ -192,7 +185,7 @@ def prove_optimum(task: Task, spec: ViewSpec, incumbent: int, solver: SolverOpti
 def _last_view(prover: _Prover, offer: ActionOffer) -> Proof:
     """The last view (every predicate) in mode O under the unions' pins."""
     view = prover.spec.views[-1]
-    began = prover.begin(view)
+    began = view_begins(prover.on_event, view.index, prover.started)
     program = view_program(prover.task, view, offer, "O")
     outcome = prover.optimum(program)
     prover.record(view, program, outcome, began, prover.incumbent - 1)

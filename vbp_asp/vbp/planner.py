@@ -68,7 +68,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
-from vbp_asp.solver.progress import EventCallback, SolverEvent
+from vbp_asp.solver.progress import EventCallback, view_begins
 from vbp_asp.solver.solve import solve
 from vbp_asp.task.model import GroundAction, Nogoods, Task
 from vbp_asp.task.proofs import analyse_goal
@@ -124,17 +124,10 @@ class _Run:
     def out_of_time(self) -> bool:
         return self.deadline is not None and time.monotonic() >= self.deadline
 
-    def begin(self, index: int) -> float:
-        """The time view ``index`` starts, announced as a "view" event."""
-        began = time.monotonic()
-        if self.on_event is not None:
-            self.on_event(SolverEvent("view", index, None, began - self.started))
-        return began
-
     def solve_view(self, view: View, offer: ActionOffer,
                    nogoods: Nogoods) -> tuple[ViewProgram, ViewResult]:
         """FILTER, MODIFY's pins and the nogoods for ``view``; solve it; record it."""
-        began = self.begin(view.index)
+        began = view_begins(self.on_event, view.index, self.started)
         mode = self.modes[view.index - 1]
         program = view_program(self.task, view, offer, mode, nogoods)
         later = view.index < len(self.spec.views)
@@ -157,7 +150,8 @@ class _Run:
 
     def solve_unrestricted(self) -> ViewResult:
         """The last resort: the full task in the last view's mode, no MODIFY."""
-        began = self.begin(len(self.spec.views))  # the last view's number, as its record has
+        # The last view's number, as its record has.
+        began = view_begins(self.on_event, len(self.spec.views), self.started)
         mode = expand_modes(self.options.modes, len(self.spec.views))[-1]  # as asked
         outcome = solve(self.task, mode, options=replace(
             self.options.solver, timeout=self.remaining(), goal_analysis=True,
