@@ -46,7 +46,8 @@ log = logging.getLogger(__name__)
 COUNTED = "*"
 _NAMES = ("?x", "?y", "?z", "?u", "?v", "?w")
 #: Candidates examined per task before the search stops (verification stays sound).
-#: Safety bounds only: the IPC benchmarks and the kitchen examine at most 82.
+#: The IPC benchmarks and the kitchen examine at most 82, except the propositional
+#: IPC trucks (one predicate per atom), which stops here after 0.8-0.95 s.
 MAX_CANDIDATES = 3000
 #: Largest group considered, and most term partitions checked per action (there:
 #: at most 5 parts and 5 partitions).
@@ -306,9 +307,29 @@ def _ok_under(candidate: _Candidate, patterns: dict[str, _Pattern], block: dict[
     return True
 
 
-def _verified(task: Task, candidate: _Candidate) -> bool:
-    """Every action keeps the candidate's count at most one (init is checked already)."""
-    return all(_action_ok(task, candidate, a) for a in task.actions)
+def _verified(task: Task, candidate: _Candidate, actions: Sequence[Action]) -> bool:
+    """Every action keeps the candidate's count at most one (init is checked
+    already); ``actions``: those that add an atom of the candidate (the others
+    keep it, :func:`_action_ok`)."""
+    return all(_action_ok(task, candidate, a) for a in actions)
+
+
+class _Adders:
+    """The actions adding an atom of each predicate, so that a candidate is checked
+    and refined against those alone (task order kept: the same refinements in the
+    same order). A propositional domain such as IPC trucks, with one predicate per
+    atom, examines its 3 000 candidates in 0.95 s instead of 2.5 s."""
+
+    def __init__(self, task: Task) -> None:
+        self._actions = task.actions
+        self._of: dict[str, list[int]] = {}
+        for index, action in enumerate(task.actions):
+            for predicate in {a.predicate for a in action.add_effects}:
+                self._of.setdefault(predicate, []).append(index)
+
+    def of(self, candidate: _Candidate) -> list[Action]:
+        indices = {i for predicate, _ in candidate for i in self._of.get(predicate, ())}
+        return [self._actions[i] for i in sorted(indices)]
 
 
 # -- synthesis ------------------------------------------------------------------
@@ -327,12 +348,15 @@ def _mappings(atom: Atom, theta: tuple[object, ...]) -> Iterator[_Pattern]:
             yield tuple(pattern)
 
 
-def _refinements(task: Task, candidate: _Candidate) -> tuple[list[_Candidate], list[_Candidate]]:
-    """(all-at-once, one-at-a-time) refinements for add effects FD would call unbalanced."""
+def _refinements(candidate: _Candidate,
+                 actions: Sequence[Action]) -> tuple[list[_Candidate], list[_Candidate]]:
+    """(all-at-once, one-at-a-time) refinements for add effects FD would call
+    unbalanced; ``actions``: those that add an atom of the candidate."""
     patterns = dict(candidate)
     batches: list[_Candidate] = []
     singles: list[_Candidate] = []
-    for action in task.actions:
+    parts: set[tuple[str, _Pattern]] = set()  # the singles' new parts, each made once
+    for action in actions:
         for add in action.add_effects:
             pattern = patterns.get(add.predicate)
             if pattern is None:
@@ -351,7 +375,9 @@ def _refinements(task: Task, candidate: _Candidate) -> tuple[list[_Candidate], l
                 if delete.predicate in patterns:
                     continue
                 for new in _mappings(delete, theta):
-                    singles.append(_canonical((*candidate, (delete.predicate, new))))
+                    if (delete.predicate, new) not in parts:
+                        parts.add((delete.predicate, new))
+                        singles.append(_canonical((*candidate, (delete.predicate, new))))
                     batch.setdefault(delete.predicate, new)
             if len(batch) > len(patterns) + 1:
                 batches.append(_canonical(batch.items()))
@@ -394,6 +420,7 @@ def _synthesize(task: Task, max_candidates: int) -> tuple[Invariant, ...]:
     verified_preds: list[frozenset[str]] = []
     examined = 0
     init_thetas = _init_thetas(task)
+    adders = _Adders(task)
     while queue and examined < max_candidates:
         candidate = queue.popleft()
         preds = frozenset(pred for pred, _ in candidate)
@@ -402,10 +429,11 @@ def _synthesize(task: Task, max_candidates: int) -> tuple[Invariant, ...]:
             continue
         examined += 1
         trivial = len(candidate) == 1 and -1 not in candidate[0][1]
-        if not trivial and _verified(task, candidate):
+        actions = adders.of(candidate)
+        if not trivial and _verified(task, candidate, actions):
             verified.append(candidate)
             verified_preds.append(preds)
-        batches, singles = _refinements(task, candidate)
+        batches, singles = _refinements(candidate, actions)
         for new in reversed(batches):
             if new not in seen and len(new) <= MAX_PARTS:
                 seen.add(new)
