@@ -117,6 +117,20 @@ def test_a_stalled_first_plan_search_hands_over_to_the_agenda(
     assert validate_plan(task, outcome.plan).valid
 
 
+def test_the_whole_goal_search_stops_at_the_agendas_plan(monkeypatch: pytest.MonkeyPatch
+                                                           ) -> None:
+    """Once the agenda has a plan, no horizon of the stalled whole-goal search is
+    solved again: the plan goes on to be improved as any first plan."""
+    task = towers(10, 3)
+    monkeypatch.setattr(satisficing, "AGENDA_AFTER", 0)
+    events: list[str] = []
+    outcome = solve(task, "S", options=SolverOptions(state_limit=0, timeout=60),
+                    on_event=lambda event: events.append(event.kind))
+    assert outcome.proof.startswith("first plan along the goal agenda")
+    assert events.count("horizon") == 1  # the first shot, after which the agenda was asked
+    assert events.index("plan") > events.index("horizon")
+
+
 
 def test_mode_o_asks_the_agenda_when_its_mode_s_probe_stalls(monkeypatch: pytest.MonkeyPatch
                                                              ) -> None:

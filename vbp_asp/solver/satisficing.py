@@ -24,10 +24,9 @@ horizons reach too late (kitchen 0+3, view 2: 18 -> 16).
 
 Where the first-plan search over the whole goal stalls (AGENDA_AFTER
 conflicts without a plan), the goal agenda (:mod:`vbp_asp.solver.agenda`)
-reaches the goal a literal at a time, each chunk a short plan of clingo's; the
-search then goes on for as many conflicts again for a cheaper plan than the
-agenda's, which is kept if none appears (generated blocksworld tasks of 25-40
-blocks: solved in 1-8 s, none before in 30 s).
+reaches the goal a literal at a time, each chunk a short plan of clingo's, and
+its plan is improved as any first plan is (generated blocksworld of 25-40 blocks:
+4 of 6 solved through it within 30 s, in 8-29 s).
 
 Every budget that decides which plan comes out is counted in work (clasp's
 conflicts, evaluated states), so a slow or loaded machine gets the same plan;
@@ -229,9 +228,13 @@ def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int, emit: E
                 budget: int = 0) -> tuple[int | None, Model, int] | SolveOutcome:
     """The first model over a few open horizons, solved round-robin, with the
     conflicts it took. Where that takes AGENDA_AFTER conflicts, the ``agenda``
-    is asked for a plan; with one, the search goes on for as many conflicts
-    again for a cheaper plan, and returns the agenda's (horizon None) if it
-    finds none (also when the time runs out).
+    is asked for a plan (once), and its plan is the first (horizon None).
+
+    The whole-goal search does not go on for a cheaper plan than the agenda's:
+    it had stalled, and on the 22 IPC and generated tasks where the agenda gives
+    the first plan, as many conflicts again found a cheaper one once (generated
+    miconic 20-10-1: 38 -> 32, which the object-restricted search also finds
+    from 38) for up to 14 s (generated blocksworld 25-1: 22.5 -> 8.6 s).
 
     Horizons are refuted one by one while that is cheap. A horizon that does not
     finish within its slice of conflicts stays open and a larger one (+50%)
@@ -253,40 +256,32 @@ def _first_plan(session: HorizonSession, clock: Clock, max_horizon: int, emit: E
     open_ = [session.horizon]
     slice_ = FIRST_SLICE
     goal_directed = False
-    planned: Model | None = None  # the agenda's plan: from then on only cheaper ones
-    limit = 0  # ... for as many conflicts again as before it
-
-    def stop(outcome: SolveOutcome) -> tuple[int | None, Model, int] | SolveOutcome:
-        return outcome if planned is None else (None, planned, spent)
-
     while True:
         for i, h in enumerate(open_):
             if h <= refuted:
                 continue
             if not session.extend_to(h, clock.deadline):
-                return stop(timed_out(None, h, "S"))
+                return timed_out(None, h, "S")
             emit("horizon", h, None)
             shot = session.solve(optimize=False, time_limit=clock.remaining(),
-                                 conflicts=max(1, int(slice_ * GAMMA ** i)),
-                                 bound=None if planned is None else planned.cost - 1)
+                                 conflicts=max(1, int(slice_ * GAMMA ** i)))
             spent += shot.conflicts
             if shot.model is not None:
                 return h, shot.model, spent
-            if planned is not None and spent >= limit:
-                return None, planned, spent
-            if budget and spent >= budget and planned is None:
+            if budget and spent >= budget:
                 return SolveOutcome(Status.TIMEOUT, stopped=Stop.WORK_BUDGET,
                                     reason=f"no plan within {spent} conflicts (mode S)")
             if agenda is not None and spent >= AGENDA_AFTER:
-                planned, agenda, limit = agenda(), None, 2 * spent  # asked once
+                planned, agenda = agenda(), None  # asked once
                 if planned is not None:
                     emit("plan", len(planned.plan), planned.cost)
+                    return None, planned, spent
             if clock.expired():
-                return stop(timed_out(None, h, "S"))
-            if shot.status is ShotStatus.UNSAT:  # with a plan: none cheaper up to h
+                return timed_out(None, h, "S")
+            if shot.status is ShotStatus.UNSAT:
                 refuted = max(refuted, h)
         if refuted >= max_horizon:
-            return stop(capped(refuted))
+            return capped(refuted)
         still_open = [h for h in open_ if h > refuted]
         open_ = sorted({refuted + 1, *still_open})
         if still_open:
