@@ -29,6 +29,7 @@ from vbp_asp.task.model import (
     Task,
     TypedName,
 )
+from vbp_asp.task import invariant_check
 from vbp_asp.task import invariants as inv_module
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.kept import refutes_ground
@@ -175,7 +176,7 @@ def test_counted_argument_needs_the_consumed_precondition() -> None:
 
 
 def test_giving_up_on_too_many_partitions_verifies_nothing(monkeypatch) -> None:
-    monkeypatch.setattr(inv_module, "MAX_PARTITIONS", 0)
+    monkeypatch.setattr(invariant_check, "MAX_PARTITIONS", 0)
     assert synthesize_invariants(temperature_task(HEATER, COOLER)) == ()
 
 

@@ -14,8 +14,8 @@ rule), refine the candidate by a predicate the action deletes (one at a time,
 and all at once as a shortcut), within a budget of candidates.
 
 Soundness does not depend on the search: every candidate is *verified* by
-induction before it is used. (a) ``init`` has at most one true atom per
-instantiation. (b) For every action, every way its terms can be equal or
+induction (:mod:`vbp_asp.task.invariant_check`) before it is used. (a)
+``init`` has at most one true atom per instantiation. (b) For every action, every way its terms can be equal or
 distinct (a partition of the terms respecting types, constants and
 ``(= ...)``/``(not (= ...))``) is examined; in each, the ground atoms are
 compared exactly, and for every add effect of the group with instantiation θ:
@@ -30,15 +30,22 @@ satisfies the invariant. Anything the check cannot decide counts as a failure.
 
 from __future__ import annotations
 
-import functools
 import itertools
 import logging
 import weakref
 from collections import deque
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
-from vbp_asp.task.model import Action, Atom, Task, is_variable
+from vbp_asp.task.invariant_check import (
+    Candidate,
+    Pattern,
+    initial_instantiations,
+    initially_ok,
+    instantiation,
+    kept_by,
+)
+from vbp_asp.task.model import Action, Atom, Task
 from vbp_asp.task.reachability import relaxed_reachable
 
 log = logging.getLogger(__name__)
@@ -49,18 +56,8 @@ _NAMES = ("?x", "?y", "?z", "?u", "?v", "?w")
 #: The IPC benchmarks and the kitchen examine at most 82, except the propositional
 #: IPC trucks (one predicate per atom), which stops here after 0.8-0.95 s.
 MAX_CANDIDATES = 3000
-#: Largest group considered, and most term partitions checked per action (there:
-#: at most 5 parts and 5 partitions).
+#: Largest group considered (there: at most 5 parts).
 MAX_PARTS = 16
-MAX_PARTITIONS = 5000
-
-# A candidate: sorted (predicate, pattern) pairs; pattern entries are parameter
-# indices 0..k-1 or -1 for the counted position. Canonical: parameters numbered
-# by first occurrence.
-_Pattern = tuple[int, ...]
-_Candidate = tuple[tuple[str, _Pattern], ...]
-#: (predicate, parameter positions) -> the initial atoms' instantiations there.
-_Thetas = Callable[[str, tuple[int, ...]], list[tuple[str, ...]]]
 
 
 @dataclass(frozen=True, order=True)
@@ -117,7 +114,7 @@ class Invariant:
 # -- candidates -----------------------------------------------------------------
 
 
-def _canonical(parts: Iterable[tuple[str, _Pattern]]) -> _Candidate:
+def _canonical(parts: Iterable[tuple[str, Pattern]]) -> Candidate:
     ordered = sorted(parts)
     rename: dict[int, int] = {}
     for _, pattern in ordered:
@@ -127,18 +124,7 @@ def _canonical(parts: Iterable[tuple[str, _Pattern]]) -> _Candidate:
     return tuple((pred, tuple(rename.get(p, -1) for p in pattern)) for pred, pattern in ordered)
 
 
-@functools.lru_cache(maxsize=4096)
-def _param_positions(pattern: _Pattern) -> tuple[int, ...]:
-    """Argument position of each parameter 0..k-1."""
-    positions = {p: i for i, p in enumerate(pattern) if p >= 0}
-    return tuple(positions[j] for j in range(len(positions)))
-
-
-def _theta(pattern: _Pattern, args: Sequence[object]) -> tuple[object, ...]:
-    return tuple(args[i] for i in _param_positions(pattern))
-
-
-def _to_invariant(candidate: _Candidate) -> Invariant:
+def _to_invariant(candidate: Candidate) -> Invariant:
     arity = max((max(p, default=-1) + 1 for _, p in candidate), default=0)
     names = tuple(_NAMES[j] if j < len(_NAMES) else f"?p{j}" for j in range(arity))
     parts = tuple(
@@ -148,7 +134,7 @@ def _to_invariant(candidate: _Candidate) -> Invariant:
     return Invariant(parts, names)
 
 
-def _embeds(small: _Candidate, big: _Candidate) -> bool:
+def _embeds(small: Candidate, big: Candidate) -> bool:
     """True if ``small``'s parts are parts of ``big`` under one renaming of parameters."""
     patterns = dict(big)
     mapping: dict[int, int] = {}
@@ -160,158 +146,6 @@ def _embeds(small: _Candidate, big: _Candidate) -> bool:
             if (p < 0) != (q < 0) or (p >= 0 and mapping.setdefault(p, q) != q):
                 return False
     return len(set(mapping.values())) == len(mapping)
-
-
-# -- verification ---------------------------------------------------------------
-
-
-def _init_thetas(task: Task) -> _Thetas:
-    """The instantiations of a predicate's initial atoms, once per (predicate, positions)."""
-    args: dict[str, list[tuple[str, ...]]] = {}
-    for atom in task.init:
-        args.setdefault(atom.predicate, []).append(atom.args)
-    known: dict[tuple[str, tuple[int, ...]], list[tuple[str, ...]]] = {}
-
-    def thetas(predicate: str, positions: tuple[int, ...]) -> list[tuple[str, ...]]:
-        if (predicate, positions) not in known:
-            known[predicate, positions] = [tuple(a[i] for i in positions)
-                                           for a in args.get(predicate, ())]
-        return known[predicate, positions]
-    return thetas
-
-
-def _init_ok(thetas: _Thetas, candidate: _Candidate) -> bool:
-    """No two initial atoms of the candidate share a parameter instantiation."""
-    seen: set[tuple[str, ...]] = set()
-    counted = 0
-    for pred, pattern in candidate:
-        found = thetas(pred, _param_positions(pattern))
-        seen.update(found)
-        counted += len(found)
-        if len(seen) < counted:
-            return False
-    return True
-
-
-def _partitions(task: Task, action: Action, terms: list[str]) -> Iterator[dict[str, int]] | None:
-    """Every consistent way the terms can coincide, as term -> block number.
-
-    None when there are more than MAX_PARTITIONS (the caller then gives up).
-    """
-    types = {p.name: p.types for p in action.parameters}
-    domain = {t: frozenset(task.objects_of(types[t])) if is_variable(t) and t in types
-              else frozenset({t}) for t in terms}
-    must_differ: set[frozenset[str]] = set()
-    parent = {t: t for t in terms}
-
-    def find(t: str) -> str:
-        while parent[t] != t:
-            t = parent[t]
-        return t
-
-    for eq in action.equalities:
-        if eq.left in parent and eq.right in parent:
-            if eq.positive:
-                parent[find(eq.left)] = find(eq.right)
-            else:
-                must_differ.add(frozenset((eq.left, eq.right)))
-    nodes: dict[str, list[str]] = {}
-    for t in terms:
-        nodes.setdefault(find(t), []).append(t)
-    groups = list(nodes.values())
-    results: list[dict[str, int]] = []
-    blocks: list[tuple[list[str], frozenset[str]]] = []
-
-    def compatible(members: list[str], group: list[str]) -> bool:
-        return not any(frozenset((a, b)) in must_differ for a in members for b in group)
-
-    def assign(i: int) -> bool:
-        """Place groups i.. into blocks; False once there are too many partitions."""
-        if i == len(groups):
-            results.append({t: b for b, (members, _) in enumerate(blocks) for t in members})
-            return len(results) <= MAX_PARTITIONS
-        group = groups[i]
-        objects = frozenset.intersection(*(domain[t] for t in group))
-        if not objects or any(frozenset((a, b)) in must_differ for a in group for b in group):
-            return True  # this group can never be bound consistently: no partitions
-        for b, (members, block_objects) in enumerate(blocks):
-            shared = block_objects & objects
-            if shared and compatible(members, group):
-                blocks[b] = (members + group, shared)
-                if not assign(i + 1):
-                    return False
-                blocks[b] = (members, block_objects)
-        blocks.append((list(group), objects))
-        ok = assign(i + 1)
-        blocks.pop()
-        return ok
-
-    if not assign(0):
-        return None
-    return iter(results)
-
-
-def _action_ok(task: Task, candidate: _Candidate, action: Action) -> bool:
-    """Condition (b) of the module docstring for one action."""
-    patterns = dict(candidate)
-    adds = [a for a in action.add_effects if a.predicate in patterns]
-    if not adds:
-        return True
-    dels = [a for a in action.del_effects if a.predicate in patterns]
-    pre_pos = [l.atom for l in action.preconditions if l.positive and l.atom.predicate in patterns]
-    pre_neg = [l.atom for l in action.preconditions if not l.positive and l.atom.predicate in patterns]
-    terms = list(dict.fromkeys(t for a in (*adds, *dels, *pre_pos, *pre_neg) for t in a.args))
-    partitions = _partitions(task, action, terms)
-    if partitions is None:
-        log.debug("too many term partitions in %s; candidate not verified", action.name)
-        return False
-    return all(
-        _ok_under(candidate, patterns, block, adds, dels, pre_pos, pre_neg) for block in partitions
-    )
-
-
-def _ok_under(candidate: _Candidate, patterns: dict[str, _Pattern], block: dict[str, int],
-              adds: list[Atom], dels: list[Atom], pre_pos: list[Atom], pre_neg: list[Atom]) -> bool:
-    """Condition (b) for one partition of the action's terms (ground atoms exactly)."""
-
-    def image(atom: Atom) -> tuple[str, tuple[int, ...]]:
-        return atom.predicate, tuple(block[t] for t in atom.args)
-
-    def theta(im: tuple[str, tuple[int, ...]]) -> tuple[object, ...]:
-        return _theta(patterns[im[0]], im[1])
-
-    required = {image(a) for a in pre_pos}
-    forbidden = {image(a) for a in pre_neg}
-    if required & forbidden:
-        return True  # inapplicable under this partition
-    held: dict[tuple[object, ...], tuple[str, tuple[int, ...]]] = {}
-    for im in required:
-        if held.setdefault(theta(im), im) != im:
-            return True  # requires two group atoms at one θ: no state satisfies that
-    added: dict[tuple[object, ...], tuple[str, tuple[int, ...]]] = {}
-    for im in {image(a) for a in adds}:
-        if added.setdefault(theta(im), im) != im:
-            return False  # two distinct group atoms made true at one θ
-    deleted = {image(a) for a in dels}
-    for th, atom in added.items():
-        if th in held:
-            if held[th] != atom and held[th] not in deleted:
-                return False
-            continue
-        for pred, pattern in candidate:
-            if -1 in pattern:
-                return False  # a counted part cannot be covered by finitely many deletes
-            other = (pred, tuple(th[p] for p in pattern))
-            if other != atom and other not in deleted and other not in forbidden:
-                return False
-    return True
-
-
-def _verified(task: Task, candidate: _Candidate, actions: Sequence[Action]) -> bool:
-    """Every action keeps the candidate's count at most one (init is checked
-    already); ``actions``: those that add an atom of the candidate (the others
-    keep it, :func:`_action_ok`)."""
-    return all(_action_ok(task, candidate, a) for a in actions)
 
 
 class _Adders:
@@ -327,7 +161,7 @@ class _Adders:
             for predicate in {a.predicate for a in action.add_effects}:
                 self._of.setdefault(predicate, []).append(index)
 
-    def of(self, candidate: _Candidate) -> list[Action]:
+    def of(self, candidate: Candidate) -> list[Action]:
         indices = {i for predicate, _ in candidate for i in self._of.get(predicate, ())}
         return [self._actions[i] for i in sorted(indices)]
 
@@ -335,7 +169,7 @@ class _Adders:
 # -- synthesis ------------------------------------------------------------------
 
 
-def _mappings(atom: Atom, theta: tuple[object, ...]) -> Iterator[_Pattern]:
+def _mappings(atom: Atom, theta: tuple[object, ...]) -> Iterator[Pattern]:
     """Patterns placing each θ term at one of ``atom``'s positions, <= 1 left over."""
     extra = len(atom.args) - len(theta)
     if extra not in (0, 1):
@@ -348,23 +182,23 @@ def _mappings(atom: Atom, theta: tuple[object, ...]) -> Iterator[_Pattern]:
             yield tuple(pattern)
 
 
-def _refinements(candidate: _Candidate,
-                 actions: Sequence[Action]) -> tuple[list[_Candidate], list[_Candidate]]:
+def _refinements(candidate: Candidate,
+                 actions: Sequence[Action]) -> tuple[list[Candidate], list[Candidate]]:
     """(all-at-once, one-at-a-time) refinements for add effects FD would call
     unbalanced; ``actions``: those that add an atom of the candidate."""
     patterns = dict(candidate)
-    batches: list[_Candidate] = []
-    singles: list[_Candidate] = []
-    parts: set[tuple[str, _Pattern]] = set()  # the singles' new parts, each made once
+    batches: list[Candidate] = []
+    singles: list[Candidate] = []
+    parts: set[tuple[str, Pattern]] = set()  # the singles' new parts, each made once
     for action in actions:
         for add in action.add_effects:
             pattern = patterns.get(add.predicate)
             if pattern is None:
                 continue
-            theta = _theta(pattern, add.args)
+            theta = instantiation(pattern, add.args)
             balanced = any(
                 p.predicate in patterns
-                and _theta(patterns[p.predicate], p.args) == theta
+                and instantiation(patterns[p.predicate], p.args) == theta
                 and (p == add or p in action.del_effects)
                 for p in (lit.atom for lit in action.preconditions if lit.positive)
             )
@@ -406,31 +240,31 @@ def synthesize_invariants(task: Task, max_candidates: int = MAX_CANDIDATES) -> t
 def _synthesize(task: Task, max_candidates: int) -> tuple[Invariant, ...]:
     if not task.is_strips:
         return ()
-    queue: deque[_Candidate] = deque()
+    queue: deque[Candidate] = deque()
     added = {a.predicate: len(a.args) for act in task.actions for a in act.add_effects}
     for pred in sorted(added):
         arity = task.predicates[pred].arity if pred in task.predicates else added[pred]
         for counted in (None, *range(arity)):
             params = iter(range(arity))
             queue.append(((pred, tuple(-1 if i == counted else next(params) for i in range(arity))),))
-    seen: set[_Candidate] = set(queue)
-    verified: list[_Candidate] = []
+    seen: set[Candidate] = set(queue)
+    verified: list[Candidate] = []
     # Predicates of each verified candidate: a candidate can only embed into one
     # that has all of its predicates (a cheap test before _embeds).
     verified_preds: list[frozenset[str]] = []
     examined = 0
-    init_thetas = _init_thetas(task)
+    init_thetas = initial_instantiations(task)
     adders = _Adders(task)
     while queue and examined < max_candidates:
         candidate = queue.popleft()
         preds = frozenset(pred for pred, _ in candidate)
         if any(preds <= vp and _embeds(candidate, v) for v, vp in zip(verified, verified_preds)) \
-                or not _init_ok(init_thetas, candidate):
+                or not initially_ok(init_thetas, candidate):
             continue
         examined += 1
         trivial = len(candidate) == 1 and -1 not in candidate[0][1]
         actions = adders.of(candidate)
-        if not trivial and _verified(task, candidate, actions):
+        if not trivial and kept_by(task, candidate, actions):
             verified.append(candidate)
             verified_preds.append(preds)
         batches, singles = _refinements(candidate, actions)
