@@ -14,17 +14,17 @@ rule), refine the candidate by a predicate the action deletes (one at a time,
 and all at once as a shortcut), within a budget of candidates.
 
 Soundness does not depend on the search: every candidate is *verified* by
-induction (:mod:`vbp_asp.task.invariant_check`) before it is used. (a)
-``init`` has at most one true atom per instantiation. (b) For every action, every way its terms can be equal or
-distinct (a partition of the terms respecting types, constants and
-``(= ...)``/``(not (= ...))``) is examined; in each, the ground atoms are
-compared exactly, and for every add effect of the group with instantiation θ:
-no other distinct add effect has the same θ; and either a precondition atom
-with the same θ is the added atom or is deleted (FD's rule: under the
-hypothesis it is the only true one), or every other atom of the group at θ is
-deleted or required false (the covering rule, which needs parts without a
-counted argument). Partitions in which the preconditions contradict each other
-or the hypothesis are skipped: such an action cannot fire in a state that
+induction (:mod:`vbp_asp.task.invariant_check`) before it is used. (a) ``init``
+has at most one true atom per instantiation. (b) For every action, every way
+its terms can be equal or distinct (a partition of the terms respecting types,
+constants and ``(= ...)``/``(not (= ...))``) is examined; in each, the ground
+atoms are compared exactly, and for every add effect of the group with
+instantiation θ: no other distinct add effect has the same θ; and either a
+precondition atom with the same θ is the added atom or is deleted (FD's rule:
+under the hypothesis it is the only true one), or every other atom of the group
+at θ is deleted or required false (the covering rule, which needs parts without
+a counted argument). Partitions in which the preconditions contradict each
+other or the hypothesis are skipped: such an action cannot fire in a state that
 satisfies the invariant. Anything the check cannot decide counts as a failure.
 """
 
