@@ -131,7 +131,6 @@ def test_the_whole_goal_search_stops_at_the_agendas_plan(monkeypatch: pytest.Mon
     assert events.index("plan") > events.index("horizon")
 
 
-
 def test_mode_o_asks_the_agenda_when_its_mode_s_probe_stalls(monkeypatch: pytest.MonkeyPatch
                                                              ) -> None:
     """Mode O's probe for a first plan is mode S's search, goal agenda included

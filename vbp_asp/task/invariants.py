@@ -54,7 +54,7 @@ COUNTED = "*"
 _NAMES = ("?x", "?y", "?z", "?u", "?v", "?w")
 #: Candidates examined per task before the search stops (verification stays sound).
 #: The IPC benchmarks and the kitchen examine at most 82, except the propositional
-#: IPC trucks (one predicate per atom), which stops here after 0.8-0.95 s.
+#: IPC trucks (one predicate per atom), which reaches it (:class:`_Adders`).
 MAX_CANDIDATES = 3000
 #: Largest group considered (there: at most 5 parts).
 MAX_PARTS = 16
@@ -162,6 +162,7 @@ class _Adders:
                 self._of.setdefault(predicate, []).append(index)
 
     def of(self, candidate: Candidate) -> list[Action]:
+        """The actions adding an atom of one of ``candidate``'s predicates, in task order."""
         indices = {i for predicate, _ in candidate for i in self._of.get(predicate, ())}
         return [self._actions[i] for i in sorted(indices)]
 
