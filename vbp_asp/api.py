@@ -14,7 +14,8 @@ from vbp_asp.solver.options import DEFAULTS, SolverOptions
 from vbp_asp.solver.progress import EventCallback
 from vbp_asp.task.model import Task
 from vbp_asp.vbp.options import PlanOptions
-from vbp_asp.vbp.planner import PlanCallback, ViewCallback, plan_task
+from vbp_asp.vbp.planner import plan_task
+from vbp_asp.vbp.run import PlanCallback, ViewCallback
 from vbp_asp.vbp.result import PlanResult
 from vbp_asp.vbp.views import ViewSpec
 

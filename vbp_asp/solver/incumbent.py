@@ -43,7 +43,7 @@ class Incumbent:
         if self.best is None and self.options.o_proof_budget is not None:
             self.proof_deadline = time.monotonic() + self.options.o_proof_budget
         self.best, self.improved_at = model, horizon
-        self.emit("plan", horizon, model.cost)
+        self.emit("plan", horizon, model.cost, model.plan)
         return True
 
     def raise_lower(self, counted: int) -> bool:

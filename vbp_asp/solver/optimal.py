@@ -373,7 +373,7 @@ class _Search:
         outcome = solve_satisficing(self.task, self.side, Clock(self.clock.remaining()),
                                     self.options.max_horizon,
                                     min(PROBE_IMPROVE_CONFLICTS, self.options.s_improve_conflicts),
-                                    lambda kind, h, cost: None,
+                                    lambda kind, h, cost, plan=(): None,
                                     (side_ground, self.prepared.problem),
                                     self.prepared.compiled.nogoods,
                                     lambda: agenda_plan(self.prepared))

@@ -11,6 +11,9 @@ import logging
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Protocol
+
+from vbp_asp.task.model import GroundAction
 
 log = logging.getLogger("vbp_asp.solver.solve")
 
@@ -24,18 +27,25 @@ class SolverEvent:
     state-space search found the minimal cost, ``horizon`` = the steps of a plan
     of that cost) or "zero-relaxation" (mode O's proof attempt with zero-cost
     actions, ``horizon`` = positive-cost steps);
-    ``seconds`` since the call."""
+    ``seconds`` since the call; ``plan``: a "plan" event's plan where the solver
+    has it in final form (the view-based planner announces the last view's
+    plans as they come)."""
 
     kind: str
     horizon: int
     cost: int | None
     seconds: float
+    plan: tuple[GroundAction, ...] = ()
 
 
 EventCallback = Callable[[SolverEvent], None]
 
 
-Emit = Callable[[str, int, "int | None"], None]
+class Emit(Protocol):
+    """How the solver reports an event: :func:`emitter`'s ``emit``."""
+
+    def __call__(self, kind: str, horizon: int, cost: int | None,
+                 plan: tuple[GroundAction, ...] = ()) -> None: ...
 
 
 def view_begins(on_event: EventCallback | None, index: int, started: float) -> float:
@@ -72,9 +82,10 @@ class Clock:
 
 
 def emitter(on_event: EventCallback | None, clock: Clock) -> Emit:
-    """An ``emit(kind, horizon, cost)`` that reports to ``on_event`` and the log."""
-    def emit(kind: str, horizon: int, cost: int | None) -> None:
+    """An ``emit(kind, horizon, cost, plan)`` that reports to ``on_event`` and the log."""
+    def emit(kind: str, horizon: int, cost: int | None,
+             plan: tuple[GroundAction, ...] = ()) -> None:
         if on_event is not None:
-            on_event(SolverEvent(kind, horizon, cost, clock.elapsed()))
+            on_event(SolverEvent(kind, horizon, cost, clock.elapsed(), plan))
         log.debug("%s: horizon %d, cost %s, %.2fs", kind, horizon, cost, clock.elapsed())
     return emit

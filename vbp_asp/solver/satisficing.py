@@ -125,7 +125,7 @@ def settled_small(session: HorizonSession, ground: GroundTask, problem: SearchPr
             or len(found.plan) > max_horizon:
         return None
     model = session.plan_model(found.plan)
-    emit("plan", len(found.plan), model.cost)
+    emit("plan", len(found.plan), model.cost, model.plan)
     session.stats.searched_states = found.states
     return SolveOutcome(Status.SOLVED, model.plan, model.cost, optimal=False,
                         proof=f"cheapest plan of the state-space search ({found.states} "
@@ -149,7 +149,7 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
         return first
     if first[0] is None:  # the goal agenda's plan: no horizon holds it
         best = polished(task, first[1], nogoods)
-        emit("plan", len(best.plan), best.cost)
+        emit("plan", len(best.plan), best.cost, best.plan)
         origin = "first plan along the goal agenda (the whole goal stalled)"
         return _improved(task, searched, best, clock, nogoods, improve_conflicts, emit,
                          origin, origin)
@@ -160,7 +160,7 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
                                       IMPROVE_PER_STEP * len(model.plan)))
     session.select(h)
     best = polished(task, model, nogoods)
-    emit("plan", h, best.cost)
+    emit("plan", h, best.cost, best.plan)
     proof = f"first plan at horizon {h}"
     # Improve: minimize cost under "cost < best" at h, then at h+1, ... (larger
     # horizons hold more plans) until the budget is spent or STALE_HORIZONS
@@ -176,7 +176,7 @@ def solve_satisficing(task: Task, session: HorizonSession, clock: Clock, max_hor
             if improved.cost < best.cost:
                 best = improved
                 stale = 0
-                emit("plan", h, best.cost)
+                emit("plan", h, best.cost, best.plan)
         if better.status is ShotStatus.INTERRUPTED:
             break
         proof = f"first plan at horizon {first[0]}; no cheaper plan within {h} steps"
@@ -196,7 +196,7 @@ def _improved(task: Task, searched: tuple[GroundTask, SearchProblem] | None, bes
         restricted = _restricted_improvement(task, *searched, best, clock, nogoods)
         if restricted is not None:
             best = restricted
-            emit("plan", len(best.plan), best.cost)
+            emit("plan", len(best.plan), best.cost, best.plan)
             proof = (f"{origin}; improved by weighted A* on the "
                      f"actions over the plan's and the goal's objects")
     return SolveOutcome(Status.SOLVED, best.plan, best.cost, optimal=False, proof=proof)

@@ -14,6 +14,7 @@ Modules:
 - ``filter``: FILTER: the task seen through a predicate set, with the map back;
 - ``modify``: MODIFY: the actions offered to the next view, as pins;
 - ``planner``: the loop over the views (``plan_task``), ``PlanOptions``;
+- ``run``: one chain run's state: a view solved and recorded, plans announced;
 - ``result``: ``ViewResult`` and ``PlanResult``;
 - ``catalog``: goal catalogs: many goals over one scene, run or exported;
 - ``pinfile``: MODIFY's offer as a JSON file, for the clingo command-line pipeline.

@@ -64,132 +64,25 @@ nogoods, whether pinned unions made its offer (``widened``), the proof's bound.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 from vbp_asp.solver.outcome import SolveOutcome, Status, Stop
-from vbp_asp.solver.progress import EventCallback, view_begins
-from vbp_asp.solver.solve import solve
-from vbp_asp.task.model import GroundAction, Nogoods, Task
+from vbp_asp.solver.progress import EventCallback
+from vbp_asp.task.model import GroundAction, Task
 from vbp_asp.task.proofs import analyse_goal
-from vbp_asp.task.validate import validate_plan
-from vbp_asp.vbp.focus import solve_view_task
 from vbp_asp.vbp.learning import Culprit, culprit_view, learned_nogood
-from vbp_asp.vbp.modify import ActionOffer, count_pinned, initial_offer, modify
+from vbp_asp.vbp.modify import ActionOffer, initial_offer, modify
 from vbp_asp.vbp.optimum import prove_optimum
 from vbp_asp.vbp.options import PlanOptions, expand_modes
-from vbp_asp.vbp.program import ViewProgram, view_program
+from vbp_asp.vbp.program import ViewProgram
 from vbp_asp.vbp.result import PlanResult, ViewResult
+from vbp_asp.vbp.run import (ChainRun, PlanCallback, ProgramCallback, ViewCallback,
+                             final_result)
 from vbp_asp.vbp.views import View, ViewSpec, single_view
 
 #: The proof of the task's optimum ends at this share of the time limit: the
 #: incumbent is reported in time even where a grounding overruns the deadline.
 PROOF_SHARE = 0.9
-
-#: Called with each view's record as soon as the view is solved.
-ViewCallback = Callable[[ViewResult], None]
-#: Called with each view's program and record (``--keep-programs``).
-ProgramCallback = Callable[[ViewProgram, ViewResult], None]
-#: Called with each complete, validated plan cheaper than the last (anytime).
-PlanCallback = Callable[["PlanResult"], None]
-
-
-@dataclass
-class _Run:
-    """What one chain run has done so far."""
-
-    task: Task
-    spec: ViewSpec
-    modes: str
-    options: PlanOptions
-    deadline: float | None
-    on_view: ViewCallback | None
-    on_program: ProgramCallback | None
-    on_plan: PlanCallback | None
-    started: float
-    attempts: list[ViewResult]
-    on_event: EventCallback | None = None
-    backtracks: int = 0
-    #: MODIFY pins the unions of the views' plans (pins "union", or "both" once widened).
-    wide: bool = False
-
-    @property
-    def unions(self) -> bool:
-        """Whether the views refined later compute the union of their plans."""
-        return self.options.pinned != "plan"
-
-    def remaining(self) -> float | None:
-        return None if self.deadline is None else max(0.0, self.deadline - time.monotonic())
-
-    def out_of_time(self) -> bool:
-        return self.deadline is not None and time.monotonic() >= self.deadline
-
-    def solve_view(self, view: View, offer: ActionOffer,
-                   nogoods: Nogoods) -> tuple[ViewProgram, ViewResult]:
-        """FILTER, MODIFY's pins and the nogoods for ``view``; solve it; record it."""
-        began = view_begins(self.on_event, view.index, self.started)
-        mode = self.modes[view.index - 1]
-        program = view_program(self.task, view, offer, mode, nogoods)
-        later = view.index < len(self.spec.views)
-        options = replace(self.options.solver, goal_analysis=view.index == 1, s_fallback=True,
-                          refined_later=later, pin_alternatives=self.unions and later)
-        outcome, focus = solve_view_task(program.filtered.task, mode, program.pins, nogoods,
-                                         options, self.remaining, self.on_event,
-                                         focus=mode == "S" and view.index > 1)
-        if outcome.goal_proof is not None:
-            outcome = replace(outcome, reason=f"view {view.index}: {outcome.reason}")
-        record = ViewResult(
-            index=view.index, mode=mode, predicates=tuple(sorted(view.predicates)),
-            actions_offered=len(program.filtered.task.actions),
-            actions_removed=program.filtered.removed_actions,
-            actions_pinned=count_pinned(program.pins), outcome=outcome,
-            seconds=time.monotonic() - began, alternative=len(nogoods) + 1,
-            nogoods=len(nogoods), widened=self.wide and view.index > 1, focus=focus)
-        self._report(record, program)
-        return program, record
-
-    def solve_unrestricted(self) -> ViewResult:
-        """The last resort: the full task in the last view's mode, no MODIFY."""
-        # The last view's number, as its record has.
-        began = view_begins(self.on_event, len(self.spec.views), self.started)
-        mode = expand_modes(self.options.modes, len(self.spec.views))[-1]  # as asked
-        outcome = solve(self.task, mode, options=replace(
-            self.options.solver, timeout=self.remaining(), goal_analysis=True,
-            s_fallback=True, refined_later=False, pin_alternatives=False), on_event=self.on_event)
-        record = ViewResult(
-            index=len(self.spec.views), mode=mode, predicates=tuple(sorted(self.task.predicates)),
-            actions_offered=len(self.task.actions), actions_removed=(), actions_pinned=0,
-            outcome=outcome, seconds=time.monotonic() - began, unrestricted=True)
-        self._report(record, None)
-        return record
-
-    def announce(self, found: PlanResult) -> None:
-        if self.on_plan is not None:  # a new best complete plan
-            self.on_plan(self.kept(found))
-
-    def kept(self, best: PlanResult) -> PlanResult:
-        """The best result so far, with every attempt made up to now."""
-        return replace(best, attempts=list(self.attempts), backtracks=self.backtracks,
-                       seconds=time.monotonic() - self.started)
-
-    def _report(self, record: ViewResult, program: ViewProgram | None) -> None:
-        # Reported as the view ends: it began its own seconds before now.
-        record.started = max(0.0, time.monotonic() - self.started - record.seconds)
-        self.attempts.append(record)
-        if self.on_view is not None:
-            self.on_view(record)
-        if self.on_program is not None and program is not None:
-            self.on_program(program, record)
-
-    def result(self, status: Status, records: list[ViewResult], *,
-               plan: tuple[GroundAction, ...] = (), cost: int | None = None, reason: str = "",
-               stopped: Stop | None = None) -> PlanResult:
-        """The run's result with ``records`` as its views and every attempt so far."""
-        return PlanResult(status, plan=plan, cost=cost, unit_cost=self.task.unit_cost,
-                          reason=reason, views=list(records),
-                          seconds=time.monotonic() - self.started,
-                          stopped=stopped, attempts=list(self.attempts),
-                          backtracks=self.backtracks)
 
 
 def plan_task(task: Task, views: ViewSpec | None = None,
@@ -208,15 +101,15 @@ def plan_task(task: Task, views: ViewSpec | None = None,
     deadline = None if options.timeout is None else started + options.timeout
     # Every view O, recovering: the task's optimum, from an incumbent of mode S.
     proves = len(spec.views) > 1 and set(modes) == {"O"} and options.chain == "recover"
-    run = _Run(task, spec, "S" * len(modes) if proves else modes, options, deadline,
-               on_view, on_program, on_plan, started, [], on_event)
+    run = ChainRun(task, spec, "S" * len(modes) if proves else modes, options, deadline,
+                   on_view, on_program, on_plan, started, [], on_event)
     result = _chain(run)
     if proves and result.status is Status.SOLVED and not run.out_of_time():
         result = _proved(run, result)
     return result
 
 
-def _chain(run: _Run) -> PlanResult:
+def _chain(run: ChainRun) -> PlanResult:
     """The chain over the views (module docstring), up to its best complete plan."""
     task, options, views = run.task, run.options, run.spec.views
     offers: list[ActionOffer] = [initial_offer(task)] * len(views)
@@ -230,7 +123,7 @@ def _chain(run: _Run) -> PlanResult:
     run.wide = options.pinned == "union"
     k = 0
     while True:
-        program, record = run.solve_view(views[k], offers[k], tuple(nogoods[k]))
+        program, record = run.solve_view(views[k], offers[k], tuple(nogoods[k]), chain[:k])
         outcome = record.outcome
         chain[k:], programs[k:], handed[k:] = [record], [program], [_handed(run, outcome)]
         if k == 0 and best is None and outcome.cost is not None:
@@ -243,8 +136,8 @@ def _chain(run: _Run) -> PlanResult:
             k += 1
             continue
         if outcome.status.has_plan:
-            found = _final(run, outcome, chain)
-            if found.status is not Status.ERROR and (best is None or _better(best, found) is found):
+            found = final_result(run, outcome, chain)
+            if found.status is not Status.ERROR:
                 run.announce(found)
             best = found if found.status is Status.ERROR else _better(best, found)
             if found.status is Status.ERROR or run.out_of_time():
@@ -289,7 +182,7 @@ def _chain(run: _Run) -> PlanResult:
         k = j
 
 
-def _proved(run: _Run, result: PlanResult) -> PlanResult:
+def _proved(run: ChainRun, result: PlanResult) -> PlanResult:
     """The chain's result after the proof of the task's optimum: proven, cheaper,
     or as it was with the reason why the proof did not complete."""
     assert result.cost is not None
@@ -299,7 +192,7 @@ def _proved(run: _Run, result: PlanResult) -> PlanResult:
     proof = prove_optimum(run.task, run.spec, result.cost, run.options.solver, deadline,
                           lambda record: run._report(record, None), run.on_event)
     if proof.plan:
-        result = _final(run, SolveOutcome(Status.SOLVED, plan=proof.plan, cost=proof.cost),
+        result = final_result(run, SolveOutcome(Status.SOLVED, plan=proof.plan, cost=proof.cost),
                         run.attempts[before:])
         if result.status is Status.ERROR:
             return result
@@ -309,13 +202,13 @@ def _proved(run: _Run, result: PlanResult) -> PlanResult:
     return replace(run.kept(result), status=status, reason=reason)
 
 
-def _handed(run: _Run, outcome: SolveOutcome) -> tuple[GroundAction, ...]:
+def _handed(run: ChainRun, outcome: SolveOutcome) -> tuple[GroundAction, ...]:
     """What a view hands to MODIFY (and what a nogood on it forbids): its plan's
     steps, and once the chain is wide the union of its other plans."""
     return (*outcome.plan, *outcome.alternatives) if run.wide else outcome.plan
 
 
-def _widen_from(run: _Run, chain: list[ViewResult]) -> int | None:
+def _widen_from(run: ChainRun, chain: list[ViewResult]) -> int | None:
     """With pins "both", after the first complete plan: the first view whose union
     of plans offered more than its plan, refined again with the unions pinned."""
     if run.wide or not run.unions:
@@ -331,7 +224,7 @@ def _worth_refining(outcome: SolveOutcome, best: PlanResult, first: int) -> bool
     return outcome.cost <= first and (best.cost is None or outcome.cost < best.cost)
 
 
-def _time_up(run: _Run, outcome: SolveOutcome) -> bool:
+def _time_up(run: ChainRun, outcome: SolveOutcome) -> bool:
     return run.out_of_time() or (outcome.status is Status.TIMEOUT
                                  and outcome.stopped is Stop.TIME_LIMIT)
 
@@ -344,7 +237,7 @@ def _better(best: PlanResult | None, found: PlanResult) -> PlanResult:
     return best
 
 
-def _unrestricted(run: _Run, view: View, outcome: SolveOutcome,
+def _unrestricted(run: ChainRun, view: View, outcome: SolveOutcome,
                   chain: list[ViewResult]) -> PlanResult:
     """The chain is spent: the full task without MODIFY's restriction."""
     why = (f"view {view.index} found no plan under MODIFY's restriction ({outcome.reason}) "
@@ -352,7 +245,7 @@ def _unrestricted(run: _Run, view: View, outcome: SolveOutcome,
     record = run.solve_unrestricted()
     full = record.outcome
     if full.status.has_plan:
-        found = _final(run, full, [record])
+        found = final_result(run, full, [record])
         if found.status is not Status.ERROR:
             run.announce(found)
         return replace(found, reason=f"{why}; plan of the full task without MODIFY's "
@@ -365,7 +258,7 @@ def _unrestricted(run: _Run, view: View, outcome: SolveOutcome,
                              f"{full.status} ({full.reason})")
 
 
-def _no_plan(run: _Run, view: View, outcome: SolveOutcome,
+def _no_plan(run: ChainRun, view: View, outcome: SolveOutcome,
              chain: list[ViewResult]) -> PlanResult:
     """Map a view without a plan to the run's status (SPEC §5).
 
@@ -387,18 +280,3 @@ def _no_plan(run: _Run, view: View, outcome: SolveOutcome,
         reason = f"view {view.index}: {outcome.reason}"
     stopped = outcome.stopped if status is Status.TIMEOUT else None
     return run.result(status, chain, reason=reason, stopped=stopped)
-
-
-def _final(run: _Run, outcome: SolveOutcome, chain: list[ViewResult]) -> PlanResult:
-    """Validate the last view's plan on the full task and build the result."""
-    report = validate_plan(run.task, outcome.plan)
-    if not report.valid:
-        return run.result(Status.ERROR, chain, reason=f"internal error: the plan found is "
-                                                       f"invalid: {report.message}")
-    single = len(chain) == 1 and (len(run.spec.views) == 1 or chain[0].unrestricted)
-    optimal = single and outcome.optimal
-    status = Status.SOLVED_OPTIMALLY if optimal else Status.SOLVED
-    reason = outcome.proof if single else ""
-    if run.backtracks and not single:
-        reason = f"after {run.backtracks} backtracks over the views"
-    return run.result(status, chain, plan=outcome.plan, cost=report.cost, reason=reason)
