@@ -83,6 +83,20 @@ def test_plan_json(lamp, capsys) -> None:
     assert data["plan_steps"] == [{"name": "switch_on", "args": ["a"]},
                                   {"name": "heat", "args": ["a"]}]
     assert view["groups"] == ["all"] and view["plan_steps"] == data["plan_steps"]
+    (found,) = data["plans_found"]  # the anytime trace: one plan, the answer
+    assert found["cost"] == 2 and 0 < found["seconds"] <= data["seconds"]
+
+
+@needs_bench
+def test_plans_found_trace_each_cheaper_plan_as_it_came(capsys) -> None:
+    domain = BENCH / "blocksworld" / "domain.pddl"
+    problem = BENCH / "blocksworld" / "instance-13.pddl"
+    assert main(["plan", str(domain), str(problem), "--modes", "S", "--json", "-q"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    costs = [found["cost"] for found in data["plans_found"]]
+    seconds = [found["seconds"] for found in data["plans_found"]]
+    assert costs and costs == sorted(set(costs), reverse=True) and costs[-1] == data["cost"]
+    assert seconds == sorted(seconds) and seconds[-1] <= data["seconds"]
 
 
 def test_json_names_each_views_groups_and_the_catalogs_goal(lamp, tmp_path, capsys) -> None:

@@ -15,6 +15,7 @@ import json
 import sys
 import time
 from dataclasses import replace
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -96,7 +97,8 @@ def run_plan(args: argparse.Namespace) -> int:
 
     def expired() -> int:
         if final:
-            return _answer(args, final[0], derived, loaded.get("views"), programs=programs)
+            return _answer(args, final[0], derived, loaded.get("views"), programs=programs,
+                           found=best)
         where = (f"the time limit of {args.timeout:g}s ran out in view {heartbeat.view} "
                  f"while clingo was grounding (grounding cannot be interrupted)")
         if best:
@@ -105,7 +107,8 @@ def run_plan(args: argparse.Namespace) -> int:
         else:
             result = PlanResult(Status.TIMEOUT, reason=where, views=list(records),
                                 seconds=time.monotonic() - started, stopped=Stop.TIME_LIMIT)
-        return _answer(args, result, derived, loaded.get("views"), programs=programs)
+        return _answer(args, result, derived, loaded.get("views"), programs=programs,
+                       found=best)
 
     limit = run_limit(args.timeout, real_process=not args.in_process)
     with hard_deadline(limit, expired, enabled=not args.in_process) as deadline:
@@ -165,7 +168,7 @@ def run_plan(args: argparse.Namespace) -> int:
 
             explanation = explanation_json(task, left, options.solver, views)
         deadline.finish()
-    return _answer(args, result, derived, views, explanation, programs)
+    return _answer(args, result, derived, views, explanation, programs, best)
 
 
 def _explains(args: argparse.Namespace, result: PlanResult) -> bool:
@@ -190,11 +193,13 @@ def _derived_json(hierarchy: Hierarchy | None, seconds: float) -> dict[str, Any]
 
 def _answer(args: argparse.Namespace, result: PlanResult, derived: dict[str, Any],
             views: ViewSpec | None, explanation: dict[str, Any] | None = None,
-            programs: list[tuple[ViewProgram, ViewResult]] | None = None) -> int:
+            programs: list[tuple[ViewProgram, ViewResult]] | None = None,
+            found: Sequence[PlanResult] = ()) -> int:
     """Print ``result`` as ``plan`` does (JSON or the plan, the plan file, the
     status line, the ``--report`` page, with the pins of ``programs``) and return
-    its exit code; ``derived``, the views' group names and an unsolvable run's
-    ``explanation`` go into the JSON."""
+    its exit code; ``derived``, the views' group names, an unsolvable run's
+    ``explanation`` and the cost and time of each complete plan ``found`` as the
+    run went (``plans_found``: the anytime trace) go into the JSON."""
     inputs = {"domain": args.domain, "problem": args.problem, "views": args.views}
     if args.report:
         from vbp_asp.cli.html_report import recorded_pins, write_report
@@ -207,6 +212,8 @@ def _answer(args: argparse.Namespace, result: PlanResult, derived: dict[str, Any
             record["derived_views"] = derived
         if explanation is not None:
             record["explanation"] = explanation
+        record["plans_found"] = [{"cost": plan.cost, "seconds": round(plan.seconds, 4)}
+                                 for plan in found]
         print(json.dumps(record, indent=2))
     if result.status.has_plan:
         text = format_plan(result.plan, result.cost or 0, result.unit_cost)
