@@ -113,6 +113,8 @@ def test_vbp_runner_runs_the_cli_and_records_both_times(mini: Instance) -> None:
     assert (record.status, record.cost, record.valid) == ("solved-optimally", 2, True)
     assert record.inproc_seconds is not None and 0 < record.inproc_seconds < record.wall_seconds
     assert record.profile.startswith("v1O=g") and record.profile.endswith(",h2")
+    assert record.first_plan_seconds is not None  # from plans_found: the anytime trace
+    assert 0 < record.first_plan_seconds <= record.inproc_seconds
     capped = run_config(mini, "O", 1, RunSettings(20.0, plan_args=("--max-horizon", "1")), _load)
     assert (capped.status, capped.exit_code, capped.cost) == ("capped", 20, None)
     found = flags([record, capped], aggregate([record, capped]))

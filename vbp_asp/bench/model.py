@@ -104,7 +104,8 @@ class RunRecord:
     as ``v1=g0.01,s0.20,r1234;v2=...``; ``valid`` is the bench's own check
     of the plan with :func:`vbp_asp.task.validate.validate_plan`;
     ``derived_views``/``derive_seconds``: with ``--views auto``, how many views were
-    derived and how long that took (from the JSON).
+    derived and how long that took (from the JSON); ``first_plan_seconds``: when
+    vbp-asp announced its first complete plan, in process (``plans_found``).
     """
 
     suite: str
@@ -127,6 +128,7 @@ class RunRecord:
     note: str = ""
     derived_views: int | None = None
     derive_seconds: float | None = None
+    first_plan_seconds: float | None = None
 
     @property
     def has_plan(self) -> bool:
@@ -176,6 +178,7 @@ def parse_row(row: dict[str, str]) -> RunRecord:
         exit_code=int(row["exit_code"]), profile=row["profile"], note=row["note"],
         derived_views=_opt_int(row.get("derived_views", "")),
         derive_seconds=_opt_float(row.get("derive_seconds", "")),
+        first_plan_seconds=_opt_float(row.get("first_plan_seconds", "")),
     )
 
 

@@ -222,8 +222,9 @@ def stages_md(records: Sequence[RunRecord], meta: Mapping[str, Any], suite: str 
     (Python's start and the imports from ``meta["startup"]``, the rest: parsing,
     the views, the output), and the planner's in-process time split into clingo's
     grounding and solving (summed over the views) and the rest (FILTER/MODIFY,
-    the analyses, the state-space searches). Medians of parts do not add up to
-    the median of the whole."""
+    the analyses, the state-space searches), and when the first complete plan
+    was announced (in process). Medians of parts do not add up to the median of
+    the whole."""
     startup = meta.get("startup") or {}
     python, imports = startup.get("python"), startup.get("imports")
     by_config: dict[str, list[RunRecord]] = {}
@@ -243,18 +244,21 @@ def stages_md(records: Sequence[RunRecord], meta: Mapping[str, Any], suite: str 
         rest_out = None if python is None or imports is None else median(
             [o - python - imports for o in outside])
         rest_in = [t - g - s for t, g, s in zip(inproc, ground, solve)]
+        first = [r.first_plan_seconds for r in runs if r.first_plan_seconds is not None]
         rows.append([label(config), len(runs), f"{median([r.wall_seconds for r in runs]):.3f}",
                      seconds_text(python), seconds_text(imports), seconds_text(rest_out),
                      f"{median(inproc):.3f}",
-                     f"{median(ground):.3f}", f"{median(solve):.3f}", f"{median(rest_in):.3f}"])
+                     f"{median(ground):.3f}", f"{median(solve):.3f}", f"{median(rest_in):.3f}",
+                     seconds_text(median(first) if first else None)])
     return "\n".join([
         "### Where the time goes (medians, s)", "",
         "Outside the planner: Python's start and the package's imports (each measured "
         "alone before the runs), then parsing, the views and the output; inside: "
-        "clingo's grounding and solving summed over the views, and the rest.", "",
+        "clingo's grounding and solving summed over the views, and the rest; the "
+        "first complete plan's time in process (the anytime trace).", "",
         md_table(["config", "runs", "whole process", "Python start", "imports",
                   "parse, views, output", "in-process", "grounding", "solving",
-                  "rest in-process"], rows)])
+                  "rest in-process", "first plan"], rows)])
 
 
 def ipc_md(cells: Mapping[CellKey, Cell], configs: Sequence[str]) -> str:

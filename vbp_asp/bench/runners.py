@@ -180,6 +180,9 @@ def _run_vbp(instance: Instance, config: str, settings: RunSettings,
     status = str(result.get("status", "error"))
     fields["inproc_seconds"] = float(result.get("seconds", 0.0))
     fields["profile"] = view_profile(result.get("views", []))
+    found = result.get("plans_found") or []
+    if found:
+        fields["first_plan_seconds"] = float(found[0]["seconds"])
     derived = result.get("derived_views") or {}
     if derived:
         fields.update(derived_views=int(derived["views"]),
