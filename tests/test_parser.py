@@ -61,6 +61,18 @@ def test_tokens_start_at_a_given_position() -> None:
         ("(", 7, 12), ("a", 7, 13), ("b", 8, 2), (")", 8, 3), ("", 8, 4)]
 
 
+def test_a_question_mark_begins_a_variable_even_without_a_space() -> None:
+    # IPC zenotravel's refuel has "(aircraft?a)"; Fast Downward reads it as (aircraft ?a)
+    tokens = tokenize("(aircraft?a) (p ?x?y) ?")
+    assert [(t.text, t.col) for t in tokens] == [
+        ("(", 1), ("aircraft", 2), ("?a", 10), (")", 12), ("(", 14), ("p", 15),
+        ("?x", 17), ("?y", 19), (")", 21), ("?", 23), ("", 24)]
+    action = ("(define (domain d) (:predicates (p ?x))"
+              " (:action a :parameters (?x) :precondition (p?x) :effect (not (p ?x))))")
+    (precondition,) = parse_domain(action).actions[0].preconditions
+    assert (precondition.atom.predicate, precondition.atom.args) == ("p", ("?x",))
+
+
 # -- the fragment ---------------------------------------------------------------------
 
 

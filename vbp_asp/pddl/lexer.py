@@ -1,8 +1,10 @@
 """PDDL tokens with 1-based ``line:col`` positions.
 
 PDDL is a Lisp-like language: a token is ``(``, ``)`` or a *word* (anything
-else between white space and parentheses). ``;`` starts a comment that runs to
-the end of the line. Names are case-insensitive, so words are lower-cased here,
+else between white space and parentheses). A ``?`` always begins a word, so
+``(aircraft?a)`` is ``aircraft`` applied to ``?a``, as Fast Downward reads it
+(IPC zenotravel has it; no PDDL name contains ``?``). ``;`` starts a comment
+that runs to the end of the line. Names are case-insensitive, so words are lower-cased here,
 once; every later stage sees lower case only.
 
 The tokenizer keeps the position of every token (Fast Downward's loses line
@@ -16,7 +18,7 @@ from __future__ import annotations
 import re
 from typing import NamedTuple
 
-_TOKEN = re.compile(r"[()]|[^\s();]+")
+_TOKEN = re.compile(r"[()]|\??[^\s();?]+|\?")
 
 
 class Token(NamedTuple):
