@@ -23,6 +23,7 @@ from vbp_asp.search.alternatives import optimal_actions
 from vbp_asp.search.astar import astar
 from vbp_asp.search.best_first import Halt, best_first
 from vbp_asp.search.fewest_objects import fewest_objects
+from vbp_asp.search import improve as improve_module
 from vbp_asp.search.improve import improve
 from vbp_asp.search.lmcut import lmcut_of
 from vbp_asp.search.problem import SearchProblem, SearchStatus
@@ -221,6 +222,28 @@ def test_improve_finds_only_cheaper_real_plans_on_random_tasks() -> None:
                 state, cost = replay(task, found[1])
                 assert is_goal(task, frozenset(state)) and cost == found[0] < bound
                 assert best is not None and best <= cost
+
+
+def test_improve_evaluates_fewer_states_where_the_allowed_actions_are_many(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """The search's work is evaluations times allowed actions (MAX_WORK): with
+    room for one evaluation per allowed action set, only the initial state is
+    evaluated, and a plan that needs more is not found."""
+    rng = random.Random(13)
+    checked = 0
+    for _ in range(300):
+        task = random_task(rng, density=0.3, max_actions=9, max_cost=3)
+        problem, allowed = SearchProblem.of(task), range(len(task.actions))
+        found = improve(problem, allowed, 20, None)
+        if found is None or not found[1]:
+            continue
+        with monkeypatch.context() as patched:
+            patched.setattr(improve_module, "MAX_WORK", len(allowed))
+            assert improve(problem, allowed, 20, None) is None
+            patched.setattr(improve_module, "MAX_WORK", 2 * len(allowed) * improve_module.MAX_EVALUATIONS)
+            assert improve(problem, allowed, 20, None) == found
+        checked += 1
+    assert checked > 20
 
 
 def recorded_results() -> list[str]:

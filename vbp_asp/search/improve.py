@@ -36,6 +36,11 @@ from vbp_asp.task.model import GroundAction
 WEIGHT = 2
 #: States whose h_FF is computed at most (0.13 ms each on the kitchen catalog's views).
 MAX_EVALUATIONS = 500
+#: The search's work at most, counted as evaluations times the actions each one
+#: relaxes: MAX_EVALUATIONS up to 1 000 allowed actions, fewer above, where each
+#: evaluation costs more and a cheaper plan was never found (on 145 STRIPS tasks,
+#: every improvement came from at most 2 048 allowed actions and 250 000 units).
+MAX_WORK = 500_000
 #: How many evaluations pass between two looks at the clock.
 _CHECK_EVERY = 16
 
@@ -60,8 +65,8 @@ def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
     needs; every applicable action where the relaxed plan is empty but negative
     goal literals are still open), and a state whose g + h_FF reaches ``bound``
     is dropped: the search is a quick probe for a cheaper plan, not a proof
-    that none exists. At most
-    MAX_EVALUATIONS states are evaluated; the clock is read every
+    that none exists. At most MAX_EVALUATIONS states are evaluated, fewer
+    where the allowed actions are many (MAX_WORK); the clock is read every
     ``_CHECK_EVERY`` evaluations, which are what costs time here.
     """
     if not problem.searchable or problem.adl is not None or not allowed:  # FF reads STRIPS
@@ -72,6 +77,7 @@ def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
         actions.append((index, (pre, npre, add, ~delete, cost)))
     heuristic = RelaxedPlanHeuristic(problem, allowed)
     admissible = problem.goal_bound()
+    evaluations = min(MAX_EVALUATIONS, MAX_WORK // len(allowed))
     init = problem.init
     estimates = {init: heuristic(init)}  # state -> (h_FF, fluents its relaxed plan needs)
     if estimates[init] is None:
@@ -90,7 +96,7 @@ def improve(problem: SearchProblem, allowed: Sequence[int], bound: int,
         if lower is None or g + lower >= bound:
             return None
         if state not in estimates:
-            if len(estimates) >= MAX_EVALUATIONS or (
+            if len(estimates) >= evaluations or (
                     len(estimates) % _CHECK_EVERY == 0 and deadline is not None
                     and time.monotonic() >= deadline):
                 raise Halt
