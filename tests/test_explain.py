@@ -178,12 +178,14 @@ def test_a_kept_goal_atom_explains_soft_toast_at_once(
 
 def test_a_view_that_has_no_plan_proves_the_goal_unsolvable(
         tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch) -> None:
-    """soft_toast again, with the kept-goal proof of the goal analysis off: the
-    task's horizons run for long, but view 1 (a relaxation, derived) has three
-    states and no plan; then the conflict shrinks to the two literals no plan
-    reaches together."""
+    """soft_toast again, with the kept-goal proof off (the goal analysis's and the
+    one on the grounding): the task's horizons run for long, but view 1 (a
+    relaxation, derived) has three states and no plan; then the conflict shrinks
+    to the two literals no plan reaches together."""
+    from vbp_asp.solver import prepare
     from vbp_asp.task import proofs
     monkeypatch.setattr(proofs, "_kept_goals", lambda task, actions: None)
+    monkeypatch.setattr(prepare, "refutes_ground", lambda ground: None)
     lines = explained_soft_toast(tmp_path, capsys)
     assert lines[0] == ("unsolvable: (hot white_bread) and (brown white_bread) and "
                         "(soft white_bread) cannot all hold")

@@ -303,7 +303,8 @@ def test_the_kept_goal_argument_on_a_ground_task() -> None:
     assert refutes_ground(ground("toast", "grill", "wash")) == (
         "goal atom (brown bread) is unreachable once the actions that delete (soft bread), "
         "(clean plate) are dropped: a plan cannot make a deleted kept goal true again (true in "
-        "init, no action left adds it; delete relaxation)")
+        "init, no action left adds it; delete relaxation)",
+        (Atom("brown", ("bread",)), Atom("soft", ("bread",)), Atom("clean", ("plate",))))
     assert refutes_ground(ground("toast", "grill", "wash", "spill")) is None  # grill, spill, wash
     assert refutes_ground(ground("wash", "spill")) is None  # nothing deletes a goal
 

@@ -8,17 +8,21 @@ back; it gives a :class:`Prepared` with everything a strategy needs.
 The delete-relaxed analysis of the task runs here, once per call, cheapest
 first:
 
-1. with ``SolverOptions.goal_analysis`` the goal's unsolvability proofs
-   (:func:`vbp_asp.task.proofs.analyse_goal`; before anything is compiled);
+1. with ``SolverOptions.goal_analysis`` the goal's proofs that need no
+   grounding (:func:`vbp_asp.task.proofs.analyse_goal` without the relaxation:
+   contradictory or static goal literals, goal atoms a verified invariant
+   excludes together; before anything is compiled);
 2. a goal literal on a static predicate that the initial state falsifies;
 3. a goal literal outside the delete relaxation (read off the grounded
-   ``base``: ``reach/1``, and the deletes of reachable actions), or kept goal
-   atoms on the ground candidates (:func:`vbp_asp.task.kept.refutes_ground`);
+   ``base``, which is clingo's fixpoint of the relaxation: ``reach/1``, and the
+   deletes of reachable actions), or kept goal atoms on the ground candidates
+   (:func:`vbp_asp.task.kept.refutes_ground`);
 4. mode O: LM-cut of the ground task (its bound and landmarks) is infinite;
 5. a nogood holds every candidate action (no plan of candidates escapes it).
 
-2 and 3 are part of 1 and are skipped after it on a task without pins. Any
-of them makes the outcome ``unsolvable``.
+2 is part of 1 and is skipped after it on a task without pins. Any of them
+makes the outcome ``unsolvable``; 1 and 3 with the goal literals they rest on
+(``goal_proof``, which the explanation of an unsolvable goal shrinks to).
 """
 
 from __future__ import annotations
@@ -39,7 +43,7 @@ from vbp_asp.solver.progress import Clock, EventCallback, Emit, emitter
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import Literal, Nogoods, Pins, Task
 from vbp_asp.task.kept import refutes_ground
-from vbp_asp.task.proofs import analyse_goal
+from vbp_asp.task.proofs import UnsolvabilityProof, analyse_goal
 
 
 @dataclass(frozen=True)
@@ -84,7 +88,7 @@ def prepare(task: Task, mode: str, pins: Pins | None, nogoods: Nogoods, options:
     ``unsolvable`` outcome of the delete-relaxed analysis (module docstring)."""
     analysed = options.goal_analysis and not pins
     if options.goal_analysis:
-        proof = analyse_goal(task)
+        proof = analyse_goal(task, relaxation=False)
         if proof is not None:
             return SolveOutcome(Status.UNSOLVABLE, reason=proof.reason, goal_proof=proof)
     compiled = compile_task(task, pins, nogoods)
@@ -94,7 +98,7 @@ def prepare(task: Task, mode: str, pins: Pins | None, nogoods: Nogoods, options:
         return SolveOutcome(Status.UNSOLVABLE, stats=stats,
                             reason=f"goal literal {literal} is false initially and its "
                                    f"predicate is static (no action changes it)")
-    return _ready(task, mode, compiled, options, clock, on_event, stats, check=not analysed)
+    return _ready(task, mode, compiled, options, clock, on_event, stats, check=True)
 
 
 def prepare_again(task: Task, compiled: CompiledTask, mode: str, options: SolverOptions,
@@ -115,11 +119,15 @@ def _ready(task: Task, mode: str, compiled: CompiledTask, options: SolverOptions
     if check:
         unreachable = session.unreachable_goals(task.goal)
         if unreachable:
-            return SolveOutcome(Status.UNSOLVABLE, stats=stats,
-                                reason=_unreachable_reason(unreachable[0]))
+            reason = _unreachable_reason(unreachable[0])
+            return SolveOutcome(Status.UNSOLVABLE, stats=stats, reason=reason,
+                                goal_proof=UnsolvabilityProof(reason, (unreachable[0],)))
         kept = refutes_ground(ground)
         if kept is not None:
-            return SolveOutcome(Status.UNSOLVABLE, stats=stats, reason=kept)
+            reason, atoms = kept
+            literals = tuple(Literal(atom) for atom in atoms)
+            return SolveOutcome(Status.UNSOLVABLE, stats=stats, reason=reason,
+                                goal_proof=UnsolvabilityProof(reason, literals))
     if any(nogood.issuperset(ground.actions) for nogood in compiled.nogoods):
         return SolveOutcome(Status.UNSOLVABLE, stats=stats,
                             reason="every candidate action is in a nogood: no plan escapes it")
@@ -179,7 +187,7 @@ def unrefuted_ground(task: Task, pins: Pins | None) -> GroundTask | str:
         return _unreachable_reason(unreachable[0])
     kept = refutes_ground(ground)
     if kept is not None:
-        return kept
+        return kept[0]
     problem = SearchProblem.of(ground)
     if problem.searchable:
         found = astar(problem, small_task_budget(problem))

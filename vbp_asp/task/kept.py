@@ -24,6 +24,7 @@ from collections.abc import Collection, Hashable, Sequence
 from typing import TypeVar
 
 from vbp_asp.task.ground import GroundTask
+from vbp_asp.task.model import Atom
 
 F = TypeVar("F", bound=Hashable)
 
@@ -84,10 +85,11 @@ def relaxed_fixpoint(init: Collection[F], actions: Sequence[Effects]
     return reached, [actions[i] for i in sorted(applied)]
 
 
-def refutes_ground(ground: GroundTask) -> str | None:
+def refutes_ground(ground: GroundTask) -> tuple[str, tuple[Atom, ...]] | None:
     """Why ``ground`` (its STRIPS candidates, all relaxed-reachable) has no plan
-    by the kept-goal argument, for people; None when it does not refute it (and
-    always for conditional effects or derived atoms)."""
+    by the kept-goal argument, for people, with the goal atoms it rests on (the
+    unreached one first, then the kept ones); None when it does not refute it
+    (and always for conditional effects or derived atoms)."""
     if not ground.strips:
         return None
     init = set(ground.init)
@@ -98,8 +100,8 @@ def refutes_ground(ground: GroundTask) -> str | None:
                                  list(zip(ground.pre, ground.add, ground.delete)))
     if found is None:
         return None
-    goal, kept = found
-    return kept_reason(ground.fluents[goal], [ground.fluents[f] for f in kept])
+    atoms = (ground.fluents[found[0]], *(ground.fluents[f] for f in found[1]))
+    return kept_reason(atoms[0], atoms[1:]), atoms
 
 
 def kept_reason(goal: object, kept: Sequence[object]) -> str:

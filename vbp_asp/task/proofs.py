@@ -48,7 +48,8 @@ class UnsolvabilityProof:
     invariant: Invariant | None = None
 
 
-def analyse_goal(task: Task, invariants: Sequence[Invariant] | None = None) -> UnsolvabilityProof | None:
+def analyse_goal(task: Task, invariants: Sequence[Invariant] | None = None,
+                 relaxation: bool = True) -> UnsolvabilityProof | None:
     """A proof that no plan reaches the goal, or None when none is found.
 
     Checks, cheapest first: a goal that contains an atom and its negation; goal
@@ -56,8 +57,11 @@ def analyse_goal(task: Task, invariants: Sequence[Invariant] | None = None) -> U
     atoms in one ground group of a verified invariant (``invariants``, default
     :func:`synthesize_invariants`); positive goal atoms outside the delete
     relaxation; negative goals on atoms true in ``init`` that no reachable
-    action deletes (the last three on a STRIPS task only). Every check is sound:
-    None means "not proven", not "solvable".
+    action deletes; kept goal atoms (the last four on a STRIPS task only).
+    ``relaxation`` False stops before the delete relaxation: the solver reads
+    checks 4-6 off clingo's grounding of the task instead
+    (:mod:`vbp_asp.solver.prepare`). Every check is sound: None means "not
+    proven", not "solvable".
     """
     goal = task.goal
     positive = {lit.atom for lit in goal if lit.positive}
@@ -91,6 +95,8 @@ def analyse_goal(task: Task, invariants: Sequence[Invariant] | None = None) -> U
                     invariant,
                 )
             first.setdefault(theta, lit)
+    if not relaxation:
+        return None
     reachable, actions = relaxed_reachable(task)
     for lit in goal:
         if lit.positive and lit.atom not in reachable and lit.atom not in task.init:
