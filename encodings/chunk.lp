@@ -4,7 +4,8 @@
 % A chunk starts in a state the earlier chunks reached (reachable from the initial
 % state, so the candidates grounded from it cover its successors) and must reach
 % a part of the task's goal: the driver switches start(F) on for the fluents of
-% that state and wanted(F) / unwanted(F) for the goal literals of the chunk.
+% that state and wanted(F) / unwanted(F) for the goal literals of the chunk
+% (chunk_landmark.lp: any fluent wanted, for a chunk toward a landmark).
 % Actions that lead to a dead end from any state (forbidden(A), facts the driver
 % adds before the steps are grounded) never occur.
 % Reads:  reach/1, goal/1, ngoal/1, forbidden/1, occurs/2.

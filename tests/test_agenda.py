@@ -7,7 +7,9 @@ import random
 import pytest
 
 from vbp_asp.pddl.loader import parse_task
-from vbp_asp.solver import agenda, optimal, satisficing
+from vbp_asp.solver import optimal, satisficing
+from vbp_asp.solver import agenda as agenda_module
+from vbp_asp.solver import chunks as chunks_module
 from vbp_asp.solver.agenda import agenda_plan, dead_end_actions, goal_agenda
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import Status
@@ -252,16 +254,15 @@ def test_the_agenda_forbids_dead_end_actions_and_solves_the_chunk_again(seed: in
 def test_a_chunk_too_long_for_a_sequential_plan_starts_the_agenda_over_with_exists_steps(
         seed: int, limit: tuple[str, int], monkeypatch: pytest.MonkeyPatch) -> None:
     task = towers(9, seed)
-    monkeypatch.setattr(agenda, *limit)  # too little for most chunks
+    monkeypatch.setattr(chunks_module, *limit)  # too little for most chunks
     kinds: list[str] = []
-    solve = agenda._Chunks.solve
+    solve = chunks_module.Chunks.solve
 
     def spy(self, *args):  # type: ignore[no-untyped-def]
-        steps = solve(self, *args)
-        kinds.append("A" if self.long else "Q")
-        return steps
+        kinds.append("A" if self.long else "Q")  # the kind this chunk runs as
+        return solve(self, *args)
 
-    monkeypatch.setattr(agenda._Chunks, "solve", spy)
+    monkeypatch.setattr(chunks_module.Chunks, "solve", spy)
     found = agenda_plan(prepared_s(task))
     assert found is not None and validate_plan(task, found.plan).valid
     assert "A" in kinds and "Q" not in kinds[kinds.index("A"):]
@@ -276,7 +277,7 @@ def test_a_forbidden_action_never_occurs_in_a_chunk(grounded_first: bool, banned
     task = parse_task(ONE_WAY, """(define (problem square) (:domain one-way)
         (:objects a b c d) (:init (at a) (road a b) (road b d) (road a c) (road c d))
         (:goal (flag d)))""")
-    chunks = agenda._Chunks(prepared_s(task))
+    chunks = chunks_module.Chunks(prepared_s(task))
     session, ground = chunks.session("Q"), chunks.ground
     if grounded_first:
         session.extend_to(3)
@@ -290,3 +291,70 @@ def test_a_forbidden_action_never_occurs_in_a_chunk(grounded_first: bool, banned
     assert shot.model is not None
     assert shot.model.plan == (GroundAction("go", ("a", kept)), GroundAction("go", (kept, "d")),
                                GroundAction("raise", ("d",)))
+
+
+#: Blocks carried from a depot onto a row of places and stacked there; a block goes
+#: on a place as high as the one the robot stands on (IPC termes, in one row).
+STACKS = """(define (domain stacks)
+  (:requirements :strips :negative-preconditions)
+  (:predicates (at ?p) (height ?p ?h) (succ ?a ?b) (next ?p ?q) (depot ?p) (holding))
+  (:action move :parameters (?p ?q ?h)
+    :precondition (and (at ?p) (next ?p ?q) (height ?p ?h) (height ?q ?h))
+    :effect (and (at ?q) (not (at ?p))))
+  (:action up :parameters (?p ?hp ?q ?hq)
+    :precondition (and (at ?p) (next ?p ?q) (height ?p ?hp) (height ?q ?hq) (succ ?hp ?hq))
+    :effect (and (at ?q) (not (at ?p))))
+  (:action down :parameters (?p ?hp ?q ?hq)
+    :precondition (and (at ?p) (next ?p ?q) (height ?p ?hp) (height ?q ?hq) (succ ?hq ?hp))
+    :effect (and (at ?q) (not (at ?p))))
+  (:action place :parameters (?r ?b ?h ?g)
+    :precondition (and (at ?r) (next ?r ?b) (height ?r ?h) (height ?b ?h) (succ ?h ?g)
+                       (holding) (not (depot ?b)))
+    :effect (and (height ?b ?g) (not (height ?b ?h)) (not (holding))))
+  (:action take :parameters (?r ?b ?h ?g)
+    :precondition (and (at ?r) (next ?r ?b) (height ?r ?g) (height ?b ?h) (succ ?g ?h)
+                       (not (holding)))
+    :effect (and (height ?b ?g) (not (height ?b ?h)) (holding)))
+  (:action make :parameters (?p) :precondition (and (at ?p) (depot ?p) (not (holding)))
+    :effect (holding))
+  (:action drop :parameters (?p) :precondition (and (at ?p) (depot ?p) (holding))
+    :effect (not (holding))))"""
+
+
+def stack_task(places: int, tower: int) -> Task:
+    """A row of ``places`` places (p0 the depot), a tower of ``tower`` blocks wanted at
+    the last one and every other place empty again: stairs built and taken down."""
+    heights = " ".join(f"(succ h{i} h{i + 1})" for i in range(tower))
+    row = " ".join(f"(next p{i} p{i + 1}) (next p{i + 1} p{i})" for i in range(places - 1))
+    empty = " ".join(f"(height p{i} h0)" for i in range(places))
+    keep = " ".join(f"(height p{i} h0)" for i in range(1, places - 1))
+    objects = " ".join([*(f"p{i}" for i in range(places)), *(f"h{i}" for i in range(tower + 1))])
+    return parse_task(STACKS, f"""(define (problem row) (:domain stacks) (:objects {objects})
+        (:init (at p0) (depot p0) {heights} {row} {empty})
+        (:goal (and (height p{places - 1} h{tower}) {keep} (not (holding)))))""")
+
+
+@pytest.mark.parametrize("places, steps", [(3, 6), (4, 12), (5, 12)])
+def test_a_goal_too_far_for_one_chunk_is_reached_through_its_landmarks(
+        places: int, steps: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A tower of two at the row's end: its heights are landmarks (the second block
+    on the first); the other places' goals hold at first, are deferred while the
+    stair stands, and are reached again at the end. With sequential chunks of at most
+    ``steps`` steps and exists-step ones of three, no chunk reaches the tower at
+    once, and without the landmarks the agenda finds no plan."""
+    task = stack_task(places, 2)
+    monkeypatch.setattr(chunks_module, "SEQUENTIAL_HORIZONS", steps)
+    monkeypatch.setattr(chunks_module, "CHUNK_HORIZONS", 3)
+    toward: list[bool] = []
+    solve = chunks_module.Chunks.solve
+
+    def spy(self, state, wanted, avoid, shortest, landmark=False):  # type: ignore[no-untyped-def]
+        toward.append(landmark)
+        return solve(self, state, wanted, avoid, shortest, landmark)
+
+    monkeypatch.setattr(chunks_module.Chunks, "solve", spy)
+    found = agenda_plan(prepared_s(task))
+    assert found is not None and validate_plan(task, found.plan).valid
+    assert any(toward)
+    monkeypatch.setattr(agenda_module.Backchaining, "landmarks", lambda self, state, target: [])
+    assert agenda_plan(prepared_s(task)) is None

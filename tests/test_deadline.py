@@ -1,9 +1,10 @@
 """``--timeout`` and signals hold while clingo grounds (:mod:`vbp_asp.cli.deadline`).
 
 The task below has one schema with four parameters over 30 objects and static
-preconditions that hold everywhere: 810 000 reachable instances, whose
-planning takes far longer than the 2 s limit (26 s on a 2-core machine, almost
-all of it grounding, which cannot be interrupted). The real process must still end
+preconditions that hold everywhere: 810 000 reachable instances, each relevant
+to the goal (the last action needs two of their effects), whose planning takes
+far longer than the 2 s limit (more than 40 s on a 2-core machine, almost all of
+it clingo's grounding, which cannot be interrupted). The real process must still end
 soon after the limit with exit code 20, one status line and a parseable JSON
 result, and no plan file; SIGTERM sent while it grounds must stop it within a
 few seconds, as it does while clingo solves (tests/test_interrupt.py).
@@ -34,8 +35,8 @@ DOMAIN = """(define (domain wide)
  (:action link :parameters (?a ?b ?c ?d - thing)
   :precondition (and (p ?a) (p ?b) (p ?c) (p ?d))
   :effect (and (q ?a ?b ?c ?d)))
- (:action finish :parameters (?a - thing)
-  :precondition (and (q ?a ?a ?a ?a))
+ (:action finish :parameters (?a ?b ?c ?d - thing)
+  :precondition (and (q ?a ?b ?c ?d) (q ?d ?c ?b ?a))
   :effect (and (done))))
 """
 
@@ -90,7 +91,9 @@ def test_sigterm_stops_a_run_that_is_grounding(wide_task: tuple[Path, Path],
         proc.kill()
         proc.wait()
     assert proc.returncode == exitcodes.TIMEOUT, err
-    assert err.splitlines() == ["error: interrupted by SIGTERM"]
+    *progress, last = err.splitlines()  # progress lines while clingo grounds, then the stop
+    assert last == "error: interrupted by SIGTERM"
+    assert all(line.startswith("... view 1/1: ") for line in progress)
     assert out == "" and not plan_file.exists()
     assert stopped_after < 10, f"took {stopped_after:.1f}s to stop"
 

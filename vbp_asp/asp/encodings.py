@@ -43,6 +43,11 @@ _ENCODINGS: Mapping[str, tuple[str, ...]] = {
     "Q": ("reachability.lp", "relevance.lp", "transition.lp", "sequential.lp", "mutex.lp",
           "chunk.lp"),
     "A": ("reachability.lp", "relevance.lp", "exists_step.lp", "mutex.lp", "chunk.lp"),
+    # The same two for the chunks toward a landmark (any fluent may be wanted).
+    "QL": ("reachability.lp", "relevance.lp", "transition.lp", "sequential.lp", "mutex.lp",
+           "chunk.lp", "chunk_landmark.lp"),
+    "AL": ("reachability.lp", "relevance.lp", "exists_step.lp", "mutex.lp", "chunk.lp",
+           "chunk_landmark.lp"),
 }
 
 #: The encodings that choose only the representative of a group of interchangeable

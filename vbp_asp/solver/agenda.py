@@ -32,6 +32,16 @@ or costlier than :data:`SEQUENTIAL_CONFLICTS`, the agenda starts over with
 exists-step chunks (at most :data:`CHUNK_HORIZONS` steps), which pack long
 chunks into few steps.
 
+A goal too far for one chunk (none found, sequential or exists-step) is reached
+through its fact landmarks (:mod:`vbp_asp.task.landmarks`), one chunk each,
+then the goal's own: IPC termes, where a tower of height 3 needs height 1 and 2
+at its place first (``chunk_landmark.lp``: a session of its own, made only
+then). Goals true when taken, without a chunk, are *free*: where a target (a
+goal or a landmark) cannot be reached in the delete relaxation without their
+deleters, or its chunk finds no plan while they are kept, they are deferred
+to the end of the agenda, once (termes: every other position at height 0,
+while stairs are built beside the tower and taken down after it).
+
 A state from which a goal is delete-relaxed unreachable is a dead end. The
 first time a chunk ends in one, the actions that lead to one from any state
 are forbidden (:func:`dead_end_actions`: parking's car parked behind itself)
@@ -46,30 +56,17 @@ then shortens it as it does any plan. Generated blocksworld, 25-40 blocks
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Iterable, Sequence
 
-from vbp_asp.asp.encodings import encoding_files
 from vbp_asp.asp.groups import ActionGroups
-from vbp_asp.asp.session import HorizonSession
-from vbp_asp.asp.shots import Model, ShotStatus
+from vbp_asp.asp.shots import Model
 from vbp_asp.search.lmcut import INFINITY, fact_levels
-from vbp_asp.solver.prepare import Prepared, arguments
+from vbp_asp.solver.chunks import Chunks, chunk_task, state_after
+from vbp_asp.solver.prepare import Prepared
 from vbp_asp.task.elimination import eliminate_actions
 from vbp_asp.task.ground import GroundTask
-from vbp_asp.task.model import Atom, GroundAction, Literal, Task
+from vbp_asp.task.landmarks import Backchaining
 
-#: Conflicts of all chunks of one agenda together (each of a few hundred at most
-#: where the agenda pays: its chunks need one to four steps).
-AGENDA_CONFLICTS = 20_000
-#: The most steps of a sequential chunk, the most exists-steps of a chunk longer
-#: than that: a chunk is a short plan, and each step more is grounded for all of
-#: them (refuted at once where a chunk is a dead end).
-SEQUENTIAL_HORIZONS = 12
-CHUNK_HORIZONS = 16
-#: The most conflicts of a sequential chunk; one that needs more counts as long,
-#: so that the exists-step agenda starts over with most of the budget left.
-SEQUENTIAL_CONFLICTS = AGENDA_CONFLICTS // 4
 #: The most relaxations the search for dead-end actions runs (one per distinct
 #: set of fluents an action leaves false; parking: 4 332, 0.6 s).
 DEAD_END_CHECKS = 10_000
@@ -216,18 +213,65 @@ def agenda_plan(prepared: Prepared) -> Model | None:
     if prepared.compiled.nogoods or not prepared.compiled.strips or not task.is_strips \
             or not prepared.ground.goal:
         return None
-    chunks = _Chunks(prepared)
+    chunks = Chunks(prepared)
     ground, session = chunks.ground, chunks.session("Q")
     index = {action: i for i, action in enumerate(ground.actions)}
     mutexes = [group for group, _ in session.mutexes.groups(ground)]
     earlier = goal_orderings(ground, mutexes)
     levels = fact_levels(len(ground.fluents), ground.pre, ground.add)
+    backchaining = Backchaining(ground)
+    deleters: dict[int, set[int]] = {}
+    for action, deletes in enumerate(ground.delete):
+        for fluent in deletes:
+            deleters.setdefault(fluent, set()).add(action)
     numbered = set(ground.fluents)
     static = frozenset(atom for atom in task.init if atom not in numbered)
 
     def run() -> Model | None:
         state, wanted, plan = set(ground.init), [], []
-        last: tuple[set[int], list[int], int] | None = None  # where the last chunk began
+        free: list[int] = []  # wanted goals that held when taken (no chunk reached them)
+        deferred: set[int] = set()  # goals released for a target that deletes them, once
+        last = None  # where the last goal's chunks began
+
+        def reach(landmark: int | None = None, avoid: Iterable[int] = ()) -> bool:
+            """One chunk from ``state`` to the wanted goals (and ``landmark``, none of
+            ``avoid``) appended; where it finds none, once more without the free goals."""
+            nonlocal state
+            long = chunks.long
+            for retry in (False, True):
+                if retry:
+                    if not release(wanted[-1] if landmark is None else landmark, always=True):
+                        return False
+                    long, chunks.long = chunks.long, long  # without the free goals: another chunk
+                targets = wanted if landmark is None else [*wanted, landmark]
+                steps = chunks.solve(state, targets, avoid,
+                                     int(max(distance[f] for f in targets)),
+                                     landmark is not None)
+                if steps is not None:
+                    break
+            else:
+                chunks.long = chunks.long or long
+                return False
+            steps = eliminate_actions(
+                chunk_task(task, ground, static, state, targets, avoid), steps)
+            plan.extend(steps)
+            state = state_after(ground, index, state, steps)
+            return True
+
+        def release(target: int, always: bool = False) -> bool:
+            """Defer the free goals where the delete relaxation cannot keep them while
+            reaching ``target``, or ``always`` (termes: every other position at
+            height 0 while stairs of blocks are built beside a tower); True if any."""
+            releasable = [goal for goal in free if goal not in deferred and goal != target]
+            if not releasable or not always and target in backchaining.closure(
+                    state, set().union(*(deleters.get(g, ()) for g in releasable))):
+                return False
+            for goal in releasable:
+                wanted.remove(goal)
+                free.remove(goal)
+                deferred.add(goal)
+            return True
+
         while len(wanted) < len(ground.goal):
             distance = levels(state)
             if any(distance[goal] == INFINITY for goal in ground.goal):
@@ -238,84 +282,50 @@ def agenda_plan(prepared: Prepared) -> Model | None:
                 rep = session.base.groups.rep if session.base.groups else range(len(index))
                 if not any(rep[index[step]] in chunks.forbidden for step in plan[last[2]:]):
                     return None
-                state, wanted, plan = last[0], last[1], plan[:last[2]]
+                state, wanted, plan, free, deferred = (last[0], list(last[1]), plan[:last[2]],
+                                                       list(last[3]), set(last[4]))
                 continue
-            last = (state, list(wanted), len(plan))
-            wanted.append(next_goal(ground.goal, earlier, wanted, distance))
+            last = (state, list(wanted), len(plan), list(free), set(deferred))
+            pool = [goal for goal in ground.goal if goal not in deferred]
+            goal = next_goal(pool if set(pool) - set(wanted) else ground.goal, earlier,
+                             wanted, distance)
+            release(goal)
+            wanted.append(goal)
             avoid = ground.ngoal if len(wanted) == len(ground.goal) else ()
             if all(f in state for f in wanted) and not any(f in state for f in avoid):
+                free.append(goal)
                 continue
-            steps = chunks.solve(state, wanted, avoid, int(max(distance[f] for f in wanted)))
-            if steps is None:
+            long = chunks.long
+            if reach(avoid=avoid):
+                continue
+            # The goal is too far for one chunk: its landmarks first, one chunk each,
+            # nearest first (a landmark is farther than each one it needs).
+            landmarks = sorted((f for f in backchaining.landmarks(state, goal) if f not in state),
+                               key=distance.__getitem__)
+            if not landmarks:
                 return None
-            steps = eliminate_actions(_chunk_task(task, ground, static, state, wanted, avoid),
-                                      steps)
-            plan.extend(steps)
-            state = _after(ground, index, state, steps)
+            wanted.pop()
+            for landmark in landmarks:
+                if landmark in state:
+                    continue
+                chunks.long = long
+                release(landmark)
+                if not reach(landmark):
+                    continue  # a later landmark, or the goal, may still be in reach
+                distance = levels(state)
+                if any(distance[g] == INFINITY for g in ground.goal):
+                    break  # a dead end (above)
+            else:
+                wanted.append(goal)
+                if not reach(avoid=avoid):
+                    return None
         return Model(tuple(plan), (), sum(ground.cost[index[step]] for step in plan))
 
     found = run()
-    if found is None and chunks.long and chunks.left > 0:
-        found = run()  # a chunk was too long for a sequential plan: exists-step chunks
+    if found is None and chunks.too_long and chunks.left > 0:
+        chunks.long = True  # a chunk was too long for a sequential plan: exists-step chunks
+        found = run()
     return found
-
-
-class _Chunks:
-    """The agenda's sessions on one task, each made when first asked for: the
-    sequential one (``"Q"``) and the exists-step one (``"A"``)."""
-
-    def __init__(self, prepared: Prepared) -> None:
-        self._prepared = prepared
-        self._sessions: dict[str, HorizonSession] = {}
-        self.forbidden: set[int] | None = None  # the dead-end actions, once searched
-        self.long = False  # a chunk had no sequential plan: exists-step chunks only
-        self.left = AGENDA_CONFLICTS  # of all chunks together
-        self.ground = self.session("Q").base.task
-
-    def session(self, kind: str) -> HorizonSession:
-        """The session of ``kind``, base grounded, mutexes added (and the
-        forbidden actions), without phase saving (the chunk before's choices
-        misled clasp: blocksworld-30, 20 000 conflicts and no plan, 532 without)."""
-        if kind not in self._sessions:
-            prepared = self._prepared
-            session = HorizonSession(prepared.compiled, encoding_files(kind),
-                                     [*arguments(prepared.options), "--save-progress=0"],
-                                     prepared.stats, size_stats=False,
-                                     mutexes=prepared.session.mutexes)
-            session.ground_base()
-            session.add_mutexes()
-            session.forbid(self.forbidden or ())
-            self._sessions[kind] = session
-        return self._sessions[kind]
-
-    def forbid(self, actions: set[int]) -> None:
-        """No chunk runs ``actions`` from now on."""
-        self.forbidden = actions
-        for session in self._sessions.values():
-            session.forbid(actions)
-
-    def solve(self, state: set[int], wanted: list[int], avoid: Iterable[int],
-              shortest: int) -> tuple[GroundAction, ...] | None:
-        """A plan of the chunk from ``state`` to ``wanted`` (and none of ``avoid``):
-        the shortest, sequential, or once a chunk was too long for one (more than
-        :data:`SEQUENTIAL_HORIZONS` steps or :data:`SEQUENTIAL_CONFLICTS`:
-        ``long``) one of at most :data:`CHUNK_HORIZONS` exists-steps; None where
-        the budget or the time ran out first, or the chunk is long. No sequential
-        plan is shorter than ``shortest`` (the wanted goals' delete-relaxed layers)."""
-        if not self.long and shortest > SEQUENTIAL_HORIZONS:
-            self.long = True
-            return None
-        sequential = not self.long
-        kind, first, last, budget = (
-            ("Q", shortest, SEQUENTIAL_HORIZONS, min(self.left, SEQUENTIAL_CONFLICTS))
-            if sequential else ("A", 1, CHUNK_HORIZONS, self.left))
-        session = self.session(kind)
-        session.restart(state, wanted, avoid)
-        steps, spent, refuted = _chunk(session, self._prepared, budget, first, last)
-        self.left -= spent
-        if steps is None and sequential and (refuted or spent >= budget):
-            self.long = True
-        return steps
 
 
 def _exclusive(mutexes: Iterable[frozenset[int]]) -> dict[int, set[int]]:
@@ -325,42 +335,3 @@ def _exclusive(mutexes: Iterable[frozenset[int]]) -> dict[int, set[int]]:
         for fluent in group:
             exclusive.setdefault(fluent, set()).update(group - {fluent})
     return exclusive
-
-
-def _chunk(session: HorizonSession, prepared: Prepared, budget: int, first: int,
-           last: int) -> tuple[tuple[GroundAction, ...] | None, int, bool]:
-    """The first plan of the session's chunk at horizons ``first`` .. ``last``,
-    the conflicts spent, and whether every horizon was refuted; no plan where a
-    horizon is left open by the budget or the time, or none has one."""
-    spent, clock = 0, prepared.clock
-    for horizon in range(first, min(last, prepared.options.max_horizon) + 1):
-        if not session.extend_to(horizon, clock.deadline):
-            return None, spent, False
-        shot = session.solve(optimize=False, time_limit=clock.remaining(),
-                             conflicts=budget - spent)
-        spent += shot.conflicts
-        if shot.model is not None:
-            return shot.model.plan, spent, False
-        if shot.status is not ShotStatus.UNSAT:
-            return None, spent, False
-    return None, spent, True
-
-
-def _chunk_task(task: Task, ground: GroundTask, static: frozenset[Atom], state: set[int],
-                wanted: list[int], avoid: Iterable[int]) -> Task:
-    """The chunk as a task of its own (for the action elimination): the ``static``
-    atoms and ``state`` initially, ``wanted`` true and ``avoid`` false at the end."""
-    fluents = ground.fluents
-    init = static | {fluents[f] for f in state}
-    goal = (*(Literal(fluents[f], True) for f in wanted),
-            *(Literal(fluents[f], False) for f in avoid))
-    return dataclasses.replace(task, init=frozenset(init), goal=goal)
-
-
-def _after(ground: GroundTask, index: dict[GroundAction, int], state: set[int],
-           steps: Iterable[GroundAction]) -> set[int]:
-    """The state ``steps`` (candidates of ``ground``, a valid sequence) lead to."""
-    for step in steps:
-        i = index[step]
-        state = (state - set(ground.delete[i])) | set(ground.add[i])
-    return state
