@@ -32,15 +32,18 @@ or costlier than :data:`SEQUENTIAL_CONFLICTS`, the agenda starts over with
 exists-step chunks (at most :data:`CHUNK_HORIZONS` steps), which pack long
 chunks into few steps.
 
-A goal too far for one chunk (none found, sequential or exists-step) is reached
-through its fact landmarks (:mod:`vbp_asp.task.landmarks`), one chunk each,
-then the goal's own: IPC termes, where a tower of height 3 needs height 1 and 2
-at its place first (``chunk_landmark.lp``: a session of its own, made only
-then). Goals true when taken, without a chunk, are *free*: where a target (a
-goal or a landmark) cannot be reached in the delete relaxation without their
-deleters, or its chunk finds no plan while they are kept, they are deferred
-to the end of the agenda, once (termes: every other position at height 0,
-while stairs are built beside the tower and taken down after it).
+Where that finds no plan, the agenda runs once more, with a budget of its own,
+guided: a goal too far for one chunk is reached through its fact landmarks
+(:mod:`vbp_asp.task.landmarks`), one chunk each, then the goal's own chunk (IPC
+termes, where a tower of height 3 needs height 1 and 2 at its place first;
+``chunk_landmark.lp``: a session of its own); goals true when taken, without a
+chunk, are *free*, and where a target (a goal or a landmark) cannot be reached
+in the delete relaxation without their deleters, or its chunk finds no plan
+while they are kept, they are deferred to the end of the agenda, once (termes:
+every other position at height 0, while stairs are built beside the tower and
+taken down after it). Guided from the start, the agenda found dearer plans
+where it succeeds unguided (unseen IPC barman 1-4: 73, 60, 66, 95 steps against
+63, 60, 58, 73), so the guidance is the fallback.
 
 A state from which a goal is delete-relaxed unreachable is a dead end. The
 first time a chunk ends in one, the actions that lead to one from any state
@@ -61,7 +64,7 @@ from collections.abc import Iterable, Sequence
 from vbp_asp.asp.groups import ActionGroups
 from vbp_asp.asp.shots import Model
 from vbp_asp.search.lmcut import INFINITY, fact_levels
-from vbp_asp.solver.chunks import Chunks, chunk_task, state_after
+from vbp_asp.solver.chunks import AGENDA_CONFLICTS, Chunks, chunk_task, state_after
 from vbp_asp.solver.prepare import Prepared
 from vbp_asp.task.elimination import eliminate_actions
 from vbp_asp.task.ground import GroundTask
@@ -227,7 +230,7 @@ def agenda_plan(prepared: Prepared) -> Model | None:
     numbered = set(ground.fluents)
     static = frozenset(atom for atom in task.init if atom not in numbered)
 
-    def run() -> Model | None:
+    def run(guided: bool) -> Model | None:
         state, wanted, plan = set(ground.init), [], []
         free: list[int] = []  # wanted goals that held when taken (no chunk reached them)
         deferred: set[int] = set()  # goals released for a target that deletes them, once
@@ -262,6 +265,8 @@ def agenda_plan(prepared: Prepared) -> Model | None:
             """Defer the free goals where the delete relaxation cannot keep them while
             reaching ``target``, or ``always`` (termes: every other position at
             height 0 while stairs of blocks are built beside a tower); True if any."""
+            if not guided:
+                return False
             releasable = [goal for goal in free if goal not in deferred and goal != target]
             if not releasable or not always and target in backchaining.closure(
                     state, set().union(*(deleters.get(g, ()) for g in releasable))):
@@ -298,20 +303,20 @@ def agenda_plan(prepared: Prepared) -> Model | None:
             long = chunks.long
             if reach(avoid=avoid):
                 continue
-            # The goal is too far for one chunk: its landmarks first, one chunk each,
-            # nearest first (a landmark is farther than each one it needs).
-            landmarks = sorted((f for f in backchaining.landmarks(state, goal) if f not in state),
-                               key=distance.__getitem__)
+            if not guided:
+                return None
+            # The goal is too far for one chunk: its landmarks first, one chunk each.
+            landmarks = [f for f in backchaining.landmarks(state, goal) if f not in state]
             if not landmarks:
                 return None
             wanted.pop()
+            chunks.long = long
             for landmark in landmarks:
                 if landmark in state:
                     continue
-                chunks.long = long
                 release(landmark)
                 if not reach(landmark):
-                    continue  # a later landmark, or the goal, may still be in reach
+                    return None
                 distance = levels(state)
                 if any(distance[g] == INFINITY for g in ground.goal):
                     break  # a dead end (above)
@@ -321,10 +326,16 @@ def agenda_plan(prepared: Prepared) -> Model | None:
                     return None
         return Model(tuple(plan), (), sum(ground.cost[index[step]] for step in plan))
 
-    found = run()
-    if found is None and chunks.too_long and chunks.left > 0:
-        chunks.long = True  # a chunk was too long for a sequential plan: exists-step chunks
-        found = run()
+    found = None
+    for guided in (False, True):  # the goal agenda alone, then with landmarks
+        if found is None and guided:
+            chunks.long = chunks.too_long = False
+            chunks.left = AGENDA_CONFLICTS  # a budget of its own
+        if found is None:
+            found = run(guided)
+        if found is None and chunks.too_long and chunks.left > 0:
+            chunks.long = True  # a chunk was too long for a sequential plan: exists-step chunks
+            found = run(guided)
     return found
 
 
