@@ -223,10 +223,6 @@ def agenda_plan(prepared: Prepared) -> Model | None:
     earlier = goal_orderings(ground, mutexes)
     levels = fact_levels(len(ground.fluents), ground.pre, ground.add)
     backchaining = Backchaining(ground)
-    deleters: dict[int, set[int]] = {}
-    for action, deletes in enumerate(ground.delete):
-        for fluent in deletes:
-            deleters.setdefault(fluent, set()).add(action)
     numbered = set(ground.fluents)
     static = frozenset(atom for atom in task.init if atom not in numbered)
 
@@ -269,7 +265,7 @@ def agenda_plan(prepared: Prepared) -> Model | None:
                 return False
             releasable = [goal for goal in free if goal not in deferred and goal != target]
             if not releasable or not always and target in backchaining.closure(
-                    state, set().union(*(deleters.get(g, ()) for g in releasable))):
+                    state, set().union(*(backchaining.deleters.get(g, ()) for g in releasable))):
                 return False
             for goal in releasable:
                 wanted.remove(goal)
@@ -326,17 +322,17 @@ def agenda_plan(prepared: Prepared) -> Model | None:
                     return None
         return Model(tuple(plan), (), sum(ground.cost[index[step]] for step in plan))
 
-    found = None
     for guided in (False, True):  # the goal agenda alone, then with landmarks
-        if found is None and guided:
+        if guided:
             chunks.long = chunks.too_long = False
             chunks.left = AGENDA_CONFLICTS  # a budget of its own
-        if found is None:
-            found = run(guided)
+        found = run(guided)
         if found is None and chunks.too_long and chunks.left > 0:
             chunks.long = True  # a chunk was too long for a sequential plan: exists-step chunks
             found = run(guided)
-    return found
+        if found is not None:
+            return found
+    return None
 
 
 def _exclusive(mutexes: Iterable[frozenset[int]]) -> dict[int, set[int]]:

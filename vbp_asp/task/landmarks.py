@@ -31,15 +31,15 @@ class Backchaining:
     def __init__(self, ground: GroundTask) -> None:
         self._ground = ground
         self._by_pre: dict[int, list[int]] = {}
-        self._free: list[int] = []
-        self.achievers: dict[int, list[int]] = {}
-        for index, (pre, add) in enumerate(zip(ground.pre, ground.add)):
+        self.achievers: dict[int, list[int]] = {}  # per fluent, the actions adding it
+        self.deleters: dict[int, set[int]] = {}  # per fluent, the actions deleting it
+        for index, (pre, add, delete) in enumerate(zip(ground.pre, ground.add, ground.delete)):
             for fluent in set(pre):
                 self._by_pre.setdefault(fluent, []).append(index)
-            if not pre:
-                self._free.append(index)
             for fluent in add:
                 self.achievers.setdefault(fluent, []).append(index)
+            for fluent in delete:
+                self.deleters.setdefault(fluent, set()).add(index)
 
     def closure(self, state: Iterable[int], banned: Collection[int] = ()) -> set[int]:
         """The fluents the delete relaxation reaches from ``state`` with the
