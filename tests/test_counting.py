@@ -8,7 +8,6 @@ no bound is built, and the proof it gives mode O.
 
 from __future__ import annotations
 
-import dataclasses
 import itertools
 import random
 
@@ -89,7 +88,7 @@ def test_the_bound_never_exceeds_the_optimum_on_random_ground_tasks() -> None:
     checked = raised = 0
     for _ in range(600):
         drawn = random_task(rng, density=0.3, max_actions=7, max_cost=3)
-        task = dataclasses.replace(drawn, cost=tuple(max(1, c) for c in drawn.cost))
+        task = drawn._replace(cost=tuple(max(1, c) for c in drawn.cost))
         if lmcut_of(task).value is None:
             continue
         best = astar(SearchProblem.of(task), 10**5, prune=False)

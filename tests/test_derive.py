@@ -126,7 +126,7 @@ def test_random_domains_get_monotonic_well_formed_views(seed: int) -> None:
 def test_the_checker_catches_a_hierarchy_turned_upside_down() -> None:
     task = load_task(KITCHEN / "domain.pddl", KITCHEN / "scene.pddl")
     hierarchy = derive_hierarchy(task, goal_directed=False)
-    levels = dataclasses.replace(hierarchy, levels=hierarchy.levels[::-1])
+    levels = hierarchy._replace(levels=hierarchy.levels[::-1])
     assert monotonicity_violations(task, hierarchy.spec(task)) == []
     assert monotonicity_violations(task, levels.spec(task))
 

@@ -15,6 +15,14 @@ The pipeline, one subpackage per stage, imports pointing down only
 
 The public names below are imported lazily, so ``import vbp_asp.task.model`` (or
 the CLI's start-up) does not pay for loading clingo.
+
+Immutable records are ``typing.NamedTuple`` classes wherever equality by all
+their fields is what they need: a frozen dataclass compiles six methods when its
+module is imported (about 1.3 ms a class here), and with 75 of them that was half
+of the ``plan`` command's 0.18 s of imports (0.13 s since). Frozen dataclasses
+remain where a field is left out of equality, a default needs a factory, a
+field is named like a tuple method (``index``), or two record types of the same
+shape could meet in one set (the formula nodes, atoms and ground actions).
 """
 
 from __future__ import annotations

@@ -8,15 +8,14 @@ Library code raises these; only the CLI turns them into text and exit codes
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 #: The exit code of a command stopped by an input error (``vbp-asp``'s
 #: :data:`vbp_asp.cli.exitcodes.INPUT_ERROR`; ``python -m vbp_asp.bench`` too).
 INPUT_ERROR_EXIT = 30
 
 
-@dataclass(frozen=True)
-class SourcePos:
+class SourcePos(NamedTuple):
     """A 1-based line/column position in a named input file."""
 
     path: str

@@ -11,7 +11,7 @@ mode S's action order what it chains besides the STRIPS tables
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import clingo
 from clingo import Symbol
@@ -23,8 +23,7 @@ Effect = tuple[tuple[int, ...], tuple[int, ...], tuple[int, ...], tuple[int, ...
 Rule = tuple[int, tuple[int, ...], tuple[int, ...]]
 
 
-@dataclass(frozen=True)
-class AdlGround:
+class AdlGround(NamedTuple):
     """Per action (candidate order, then :meth:`reordered`): ``effects`` (its
     conditional effects), ``touched`` (the fluents they mention), ``support``
     (the changeable basic fluents the derived atoms it reads depend on,

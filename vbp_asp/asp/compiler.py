@@ -47,7 +47,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from clingo import Function, Number, String, Symbol
 
@@ -61,8 +61,7 @@ from vbp_asp.task.model import Action, Literal, Nogoods, Pins, Task
 from vbp_asp.task.normal_form import normal_form
 
 
-@dataclass(frozen=True)
-class CompiledTask:
+class CompiledTask(NamedTuple):
     """A task as the ``base`` program: facts, generated schema rules, static goal check.
 
     ``false_static_goals`` lists goal literals on static predicates that the

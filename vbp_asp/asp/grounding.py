@@ -19,9 +19,8 @@ Both are added as facts through the backend before the first step is grounded.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import clingo
 from clingo import Function, Number, Symbol
@@ -35,8 +34,7 @@ from vbp_asp.task.invariants import synthesize_invariants
 from vbp_asp.task.model import Action, Atom, GroundAction, Task
 
 
-@dataclass(frozen=True)
-class Grounded:
+class Grounded(NamedTuple):
     """The ground task read off a grounded ``base``, with clingo's symbol of each
     of its fluents and actions (same order), so facts about them need not be
     built from the task's terms again (~9 µs a symbol)."""
@@ -102,8 +100,8 @@ def read_ground_task(atoms: clingo.SymbolicAtoms, task: Task) -> Grounded:
         ngoal=tuple(ngoal))
     if adl is not None:
         adl = adl.reordered(order)
-        ground = dataclasses.replace(ground, effects=adl.effects, axioms=adl.axioms,
-                                     derived=tuple(sorted(adl.derived)), exact=not adl.free)
+        ground = ground._replace(effects=adl.effects, axioms=adl.axioms,
+                                 derived=tuple(sorted(adl.derived)), exact=not adl.free)
     return Grounded(ground, tuple(fluent_symbol(f) for f in fluents),
                     tuple(symbols[i] for i in order), adl)
 

@@ -24,7 +24,6 @@ optimal cost, because horizon h holds every plan of at most h steps.
 
 from __future__ import annotations
 
-import dataclasses
 
 from clingo import Symbol
 
@@ -76,7 +75,7 @@ def derived_facts(task: Task, compiled: CompiledTask, letter: str) -> list[Symbo
     base = session.base
     assert base is not None
     if base.groups is not None:  # groups_show.lp names every group's member in clingo
-        base = dataclasses.replace(base, groups=base.groups.named())
+        base = base._replace(groups=base.groups.named())
     facts = order_facts(base) + session.mutexes.facts(base)
     if letter == "O":
         facts += landmark_facts(base, lmcut_of(ground).cuts)

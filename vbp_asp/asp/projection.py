@@ -20,15 +20,14 @@ they are the ``irrelevant/1`` atoms of the program part ``irrelevant``.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.asp.terms import arg, condition_body, quote, term, type_atom
 from vbp_asp.task.graph import components
 from vbp_asp.task.model import Action, Equality, Literal, is_variable
 
 
-@dataclass(frozen=True)
-class Witnesses:
+class Witnesses(NamedTuple):
     """Witness parameters that share preconditions, with those preconditions and
     the kept parameters they mention (``context``)."""
 
@@ -38,8 +37,7 @@ class Witnesses:
     equalities: tuple[Equality, ...]
 
 
-@dataclass(frozen=True)
-class Projection:
+class Projection(NamedTuple):
     """A schema's kept parameters, its preconditions without witnesses, and its
     groups of witnesses."""
 

@@ -19,7 +19,6 @@ each model's representatives back as the members they stand for.
 from __future__ import annotations
 
 import contextlib
-import dataclasses
 import logging
 import time
 from collections.abc import Callable, Iterable, Sequence
@@ -161,7 +160,7 @@ class HorizonSession:
         if base.adl is None and self._grouping:
             groups = action_groups(task, self._compiled.nogoods).with_invariants(task, lambda: (
                 members for members, exact in self.mutexes.groups(task) if exact))
-            base = dataclasses.replace(base, groups=groups)
+            base = base._replace(groups=groups)
         self.base = base
         self._actions, self._costs = task.actions, task.cost
         self._aid = {act: i for i, act in enumerate(base.actions)}
@@ -289,11 +288,12 @@ class HorizonSession:
             result = handle.get()
         self._stats.solve_seconds += time.monotonic() - started
         self._stats.shots += 1
-        solvers = self._ctl.statistics.get("solving", {}).get("solvers", {})
+        statistics = self._ctl.statistics  # one read: clingo builds the whole tree each time
+        solvers = statistics.get("solving", {}).get("solvers", {})
         conflicts = int(solvers.get("conflicts", 0))
         self._stats.choices += int(solvers.get("choices", 0))
         self._stats.conflicts += conflicts
-        self._record_size()
+        self._record_size(statistics)
         model = found[-1] if found else None
         # The solve limit ends a search without a model as unknown, but one that
         # has a model as satisfiable: an optimization that is not exhausted was
@@ -384,10 +384,10 @@ class HorizonSession:
         return Model(tuple(step[0] for step in steps), steps,
                      sum(self._costs[index] for index in plan))
 
-    def _record_size(self) -> None:
+    def _record_size(self, statistics: dict) -> None:
         if not self._size_stats:
             return
-        lp = self._ctl.statistics.get("problem", {}).get("lp", {})
+        lp = statistics.get("problem", {}).get("lp", {})
         self._stats.ground_rules = int(lp.get("rules", 0))
         self._stats.ground_atoms = int(lp.get("atoms", 0))
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import Enum
+from typing import NamedTuple
 
 from vbp_asp.task.model import GroundAction
 
@@ -19,8 +20,7 @@ class ShotStatus(Enum):
     SAT = "sat"                  # a model, optimization not requested
 
 
-@dataclass(frozen=True)
-class Model:
+class Model(NamedTuple):
     """A plan read off one answer set; steps in order, actions of a step in aid order
     (a group's member at its representative's place). ``union``: the actions
     ``plan_union.lp`` shows (those that could stand in the plan), else empty."""
@@ -31,8 +31,7 @@ class Model:
     union: frozenset[GroundAction] = frozenset()
 
 
-@dataclass(frozen=True)
-class PlanUnion:
+class PlanUnion(NamedTuple):
     """The actions of a set of plans (:meth:`vbp_asp.asp.session.HorizonSession.plan_union`):
     ``complete`` when every plan asked for was covered, ``exists`` when there
     is at least one such plan (the empty plan counts)."""
@@ -42,8 +41,7 @@ class PlanUnion:
     exists: bool
 
 
-@dataclass(frozen=True)
-class ShotResult:
+class ShotResult(NamedTuple):
     """One solve call: how it ended, its last model, and clasp's conflicts in it."""
 
     status: ShotStatus

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from vbp_asp.errors import PddlSemanticError, SourcePos
 from vbp_asp.pddl.formulas import (
@@ -76,8 +77,7 @@ class Effects:
     conditional: list[ConditionalEffect] = field(default_factory=list)
 
 
-@dataclass(frozen=True)
-class _Context:
+class _Context(NamedTuple):
     """What encloses an effect: its scope, the ``forall``/``when`` parts so far and
     the ``when`` or ``forall`` word it is inside, if any."""
 

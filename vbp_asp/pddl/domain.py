@@ -24,7 +24,7 @@ Decisions (all as in Fast Downward unless said otherwise):
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.errors import InputFileError, SourcePos
 from vbp_asp.pddl.adl import (
@@ -63,8 +63,7 @@ _UNSUPPORTED_SECTIONS = (":durative-action", ":constraints", ":process",
 _ACTION_FIELDS = (":parameters", ":precondition", ":effect")
 
 
-@dataclass(frozen=True)
-class Domain:
+class Domain(NamedTuple):
     """A parsed domain; ``constant_pos`` keeps where constants were declared (for
     messages), ``undeclared`` the requirements used without being declared (already
     warned about, so the problem does not warn again), ``derived`` the rules of

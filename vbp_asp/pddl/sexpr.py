@@ -10,8 +10,7 @@ The tokens of :mod:`vbp_asp.pddl.lexer` are read into a tree of :class:`SList`
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 from vbp_asp.errors import (
     PddlSemanticError,
@@ -68,8 +67,7 @@ def describe(node: Node | Token) -> str:
     return f"'{node.text}'"
 
 
-@dataclass(frozen=True)
-class Source:
+class Source(NamedTuple):
     """The file being parsed: turns positions into the project's errors."""
 
     path: str

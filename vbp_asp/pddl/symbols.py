@@ -19,6 +19,7 @@ import logging
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from vbp_asp.errors import PddlSemanticError, SourcePos
 from vbp_asp.pddl.sexpr import Cursor, Source, Word
@@ -73,8 +74,7 @@ def type_str(types: tuple[str, ...]) -> str:
     return types[0] if len(types) == 1 else "(either " + " ".join(types) + ")"
 
 
-@dataclass(frozen=True)
-class TypedWord:
+class TypedWord(NamedTuple):
     """A declared name and the words of its types (empty: untyped, i.e. ``object``)."""
 
     word: Word
@@ -165,8 +165,7 @@ class TypeTable:
         return tuple(dict.fromkeys(w.text for w in words))
 
 
-@dataclass(frozen=True)
-class Signature:
+class Signature(NamedTuple):
     """What a formula may mention; ``object_kind`` names objects in messages."""
 
     predicates: Mapping[str, Predicate]

@@ -38,8 +38,8 @@ from __future__ import annotations
 
 from collections import defaultdict
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
 from heapq import heappop, heappush
+from typing import NamedTuple
 
 from vbp_asp.search.problem import SearchStatus
 
@@ -53,8 +53,7 @@ class Halt(Exception):
     """Raised by a hook of :func:`best_first` to end the search (STOPPED)."""
 
 
-@dataclass(frozen=True)
-class Outcome:
+class Outcome(NamedTuple):
     """How :func:`best_first` ended. ``goal``: the goal state taken from the
     queue (status OPTIMAL: minimal cost where the priority is admissible);
     ``nodes``: state -> (g, parent, action index, label) of every state found."""

@@ -20,15 +20,14 @@ from __future__ import annotations
 
 import heapq
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.task.ground import GroundTask
 
 INFINITY = float("inf")
 
 
-@dataclass(frozen=True)
-class RelaxedAction:
+class RelaxedAction(NamedTuple):
     """One ground action of the delete relaxation."""
 
     pre: tuple[int, ...]
@@ -36,8 +35,7 @@ class RelaxedAction:
     cost: int
 
 
-@dataclass(frozen=True)
-class LmCut:
+class LmCut(NamedTuple):
     """``value``: the bound (None: goal relaxed-unreachable); ``cuts``: action
     indices; ``costs``: each cut's share of the bound (they sum to ``value``, and
     the shares of the cuts an action is in sum to at most its cost: a cost

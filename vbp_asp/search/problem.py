@@ -13,8 +13,8 @@ budget where many actions make each state dear.
 from __future__ import annotations
 
 from collections.abc import Callable, Collection, Sequence
-from dataclasses import dataclass, replace
 from enum import Enum
+from typing import NamedTuple
 
 from vbp_asp.search.adl import AdlDynamics
 from vbp_asp.task.ground import GroundTask
@@ -35,8 +35,7 @@ class SearchStatus(str, Enum):
     STOPPED = "stopped"        # time ran out or the caller stopped it
 
 
-@dataclass(frozen=True)
-class SearchResult:
+class SearchResult(NamedTuple):
     """``cost`` and ``plan`` (indices of ground actions): a minimal-cost plan
     (OPTIMAL only); ``states``: how many distinct states were generated;
     ``guidance``: the lower bound that guided the search, in words."""
@@ -49,8 +48,7 @@ class SearchResult:
     guidance: str = ""
 
 
-@dataclass(frozen=True)
-class SearchProblem:
+class SearchProblem(NamedTuple):
     """A ground task as bit masks over fluent numbers (picklable, clingo-free)."""
 
     actions: tuple[tuple[int, int, int, int, int], ...]  # (pre, npre, add, del, cost)
@@ -90,13 +88,13 @@ class SearchProblem:
             for index, (pre, npre, add, delete, cost) in enumerate(actions):
                 if index not in nogood:
                     actions[index] = (pre, npre, add | bit, delete, cost)
-        return replace(self, actions=tuple(actions), goal=goal)
+        return self._replace(actions=tuple(actions), goal=goal)
 
     def with_landmarks(self, cuts: Sequence[Sequence[int]],
                        shares: Sequence[int]) -> SearchProblem:
         """The same task with LM-cut's cuts (action indices) and their cost
         shares, for :func:`astar`'s landmark bound."""
-        return replace(self, landmarks=tuple((tuple(cut), share)
+        return self._replace(landmarks=tuple((tuple(cut), share)
                                              for cut, share in zip(cuts, shares) if share > 0))
 
     @property

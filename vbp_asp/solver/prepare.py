@@ -28,7 +28,7 @@ makes the outcome ``unsolvable``; 1 and 3 with the goal literals they rest on
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.asp.compiler import CompiledTask, compile_task
 from vbp_asp.asp.encodings import encoding_files
@@ -46,8 +46,7 @@ from vbp_asp.task.kept import refutes_ground
 from vbp_asp.task.proofs import UnsolvabilityProof, analyse_goal
 
 
-@dataclass(frozen=True)
-class Prepared:
+class Prepared(NamedTuple):
     """A task ready for one mode's strategy.
 
     ``session`` holds the mode's encodings with ``base`` grounded, ``ground`` is

@@ -10,16 +10,14 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 from vbp_asp.task.model import GroundAction
 
 log = logging.getLogger("vbp_asp.solver.solve")
 
 
-@dataclass(frozen=True)
-class SolverEvent:
+class SolverEvent(NamedTuple):
     """Progress: ``kind`` is "view" (the view-based planner starts a view of its
     chain or of its proof of the optimum, ``horizon`` = its number, see
     :func:`view_begins`), "horizon" (about to solve it), "plan" (a better plan),

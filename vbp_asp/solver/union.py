@@ -22,9 +22,8 @@ The recovering planner proves the full task's optimum through its views
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Collection
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.asp.compiler import compile_task
 from vbp_asp.search.lmcut import lmcut_of
@@ -34,8 +33,7 @@ from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import GroundAction, Pins, Task
 
 
-@dataclass(frozen=True)
-class Union:
+class Union(NamedTuple):
     """The answer of :func:`union_within`: ``exists`` is False when no plan is
     within the bound; ``why`` says what kept the set from being complete."""
 
@@ -75,8 +73,8 @@ def cost_outside(ground: GroundTask, allowed: Collection[int],
     in every plan of ``ground`` that uses only the ``allowed`` actions (indices);
     None when no such plan exists even so."""
     keep = sorted(allowed)
-    sub = dataclasses.replace(
-        ground, actions=tuple(ground.actions[i] for i in keep),
+    sub = ground._replace(
+        actions=tuple(ground.actions[i] for i in keep),
         pre=tuple(ground.pre[i] for i in keep), npre=tuple(ground.npre[i] for i in keep),
         add=tuple(ground.add[i] for i in keep), delete=tuple(ground.delete[i] for i in keep),
         cost=tuple(0 if ground.actions[i].name in schemas else ground.cost[i] for i in keep))

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Collection, Mapping
 from dataclasses import dataclass
+from typing import NamedTuple
 
 ROOT_TYPE = "object"
 
@@ -52,8 +53,7 @@ class Literal:
         return str(self.atom) if self.positive else f"(not {self.atom})"
 
 
-@dataclass(frozen=True)
-class Equality:
+class Equality(NamedTuple):
     """``(= a b)`` (positive) or ``(not (= a b))`` between two terms."""
 
     left: str
@@ -75,8 +75,7 @@ class Equality:
         return eq if self.positive else f"(not {eq})"
 
 
-@dataclass(frozen=True)
-class TypedName:
+class TypedName(NamedTuple):
     """A parameter or object with its type(s); several types mean ``either``."""
 
     name: str

@@ -11,13 +11,12 @@ they never see a clingo symbol.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.task.model import Atom, GroundAction
 
 
-@dataclass(frozen=True)
-class GroundTask:
+class GroundTask(NamedTuple):
     """Candidate actions (in ``aid`` order: by relaxed layer) over numbered fluents.
 
     ``pre``/``npre``/``add``/``delete`` hold, per action, the numbers of the

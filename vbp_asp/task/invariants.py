@@ -35,7 +35,7 @@ import logging
 import weakref
 from collections import deque
 from collections.abc import Iterable, Iterator, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.task.invariant_check import (
     Candidate,
@@ -60,8 +60,7 @@ MAX_CANDIDATES = 3000
 MAX_PARTS = 16
 
 
-@dataclass(frozen=True, order=True)
-class InvariantPart:
+class InvariantPart(NamedTuple):
     """One predicate of a group: its arguments are parameters or ``*``."""
 
     predicate: str
@@ -71,8 +70,7 @@ class InvariantPart:
         return self.predicate + ("(" + ", ".join(self.args) + ")" if self.args else "")
 
 
-@dataclass(frozen=True)
-class Invariant:
+class Invariant(NamedTuple):
     """A verified "at most one true atom per parameter instantiation" group."""
 
     parts: tuple[InvariantPart, ...]

@@ -24,6 +24,7 @@ from __future__ import annotations
 from collections.abc import Collection, Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import NamedTuple
 
 from vbp_asp.errors import SourcePos
 from vbp_asp.task.atoms import ROOT_TYPE, Atom, Equality, Literal, TypedName, is_variable
@@ -45,16 +46,14 @@ class Predicate:
         return len(self.parameters)
 
 
-@dataclass(frozen=True)
-class CostTerm:
+class CostTerm(NamedTuple):
     """One ``(increase (total-cost) X)``: X is a constant or a static function term."""
 
     constant: int = 0
     function: Atom | None = None
 
 
-@dataclass(frozen=True)
-class ConditionalEffect:
+class ConditionalEffect(NamedTuple):
     """``(forall (variables) (when condition effects))`` of an action (ADL).
 
     The condition is the conjunction of ``literals``, ``equalities`` and the

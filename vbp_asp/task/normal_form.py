@@ -34,6 +34,7 @@ from __future__ import annotations
 import functools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from vbp_asp.task.formula import (
     And, Eq, Exists, Forall, Formula, Lit, Or, free_variables, nnf, predicates, simplify,
@@ -43,8 +44,7 @@ from vbp_asp.task.model import (
     Atom, ConditionalEffect, Equality, Literal, Predicate, Task, TypedName)
 
 
-@dataclass(frozen=True)
-class Axiom:
+class Axiom(NamedTuple):
     """``head :- literals, equalities, universal``: one rule of a derived predicate.
 
     ``variables`` are the head's variables then the rule's own (from ``exists``),

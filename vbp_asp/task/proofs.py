@@ -31,7 +31,7 @@ them is complete: None means "not proven", never "solvable".
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.task.invariants import Invariant, synthesize_invariants
 from vbp_asp.task.kept import kept_goal_refutation, kept_reason
@@ -39,8 +39,7 @@ from vbp_asp.task.model import Atom, GroundAction, Literal, Operator, Task
 from vbp_asp.task.reachability import relaxed_reachable
 
 
-@dataclass(frozen=True)
-class UnsolvabilityProof:
+class UnsolvabilityProof(NamedTuple):
     """Why no plan exists, for people (``reason``) and programs (``literals``)."""
 
     reason: str

@@ -23,15 +23,14 @@ from __future__ import annotations
 
 from collections import defaultdict, deque
 from collections.abc import Iterator
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.task.model import Action, Atom, GroundAction, Task, is_variable
 
 _Args = tuple[str, ...]
 
 
-@dataclass(frozen=True)
-class _JoinStep:
+class _JoinStep(NamedTuple):
     """Match one precondition atom against the index on its bound positions."""
 
     predicate: str
@@ -40,8 +39,7 @@ class _JoinStep:
     new_vars: tuple[tuple[int, str], ...]  # (position, variable) first bound here
 
 
-@dataclass(frozen=True)
-class _Rule:
+class _Rule(NamedTuple):
     """One way to ground a schema: bind from a trigger atom, then join the rest."""
 
     schema: int

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import weakref
 from collections.abc import Collection, Mapping
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.task.formula import (
     Formula,
@@ -107,8 +107,7 @@ def _strata(derived: tuple[DerivedPredicate, ...]) -> list[tuple[str, ...]]:
 # -- the per-task cache --------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class _Rule:
+class _Rule(NamedTuple):
     """One ``:derived`` rule with its ground heads, one per binding of the parameters."""
 
     body: Formula

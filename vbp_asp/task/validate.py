@@ -27,14 +27,13 @@ the state before the step. The states stay basic (no derived atoms).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.task import semantics
 from vbp_asp.task.model import Action, Atom, Equality, GroundAction, Task
 
 
-@dataclass(frozen=True)
-class ValidationReport:
+class ValidationReport(NamedTuple):
     """The verdict on one plan.
 
     ``cost`` is the cost of the steps that were applied (all of them when the

@@ -49,7 +49,7 @@ from __future__ import annotations
 import json
 import textwrap
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.task.formula import predicates
 from vbp_asp.task.graph import components as strongly_connected, derived_dependencies
@@ -66,8 +66,7 @@ IRRELEVANT_GROUP = "irrelevant"
 SHOWN_WITNESSES = 4
 
 
-@dataclass(frozen=True, order=True)
-class Witness:
+class Witness(NamedTuple):
     """Why ``later`` may not enter a view before ``earlier``: ``schema`` changes
     ``earlier`` and reads ``later`` (``needs``) or changes it too."""
 
@@ -81,8 +80,7 @@ class Witness:
         return f"{self.schema} changes {self.earlier} and {verb} {self.later}"
 
 
-@dataclass(frozen=True)
-class Level:
+class Level(NamedTuple):
     """One derived group: its predicates, the goal predicates among them, and for
     each component not at depth 0 the constraint that puts it after the one before."""
 
@@ -91,8 +89,7 @@ class Level:
     witnesses: tuple[Witness, ...]
 
 
-@dataclass(frozen=True)
-class Hierarchy:
+class Hierarchy(NamedTuple):
     """The derived views: ``levels`` in view order (view k holds levels 1..k),
     the static and the irrelevant predicates, and ``note`` when there is one view."""
 

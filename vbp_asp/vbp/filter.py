@@ -54,7 +54,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from vbp_asp.task.formula import TRUE, Formula, free_variables, predicates, relax
 from vbp_asp.task.graph import derived_dependencies
@@ -68,8 +68,7 @@ from vbp_asp.task.model import (
 )
 
 
-@dataclass(frozen=True)
-class FilterResult:
+class FilterResult(NamedTuple):
     """The filtered task and the map back to the task it was filtered from.
 
     ``kept_parameters[s]``: the original parameter names schema ``s`` keeps, in
@@ -179,9 +178,8 @@ def _filter_effect(effect: ConditionalEffect, keep: frozenset[str]) -> Condition
     literals = tuple(lit for lit in effect.literals if lit.atom.predicate in keep)
     formulas = _relaxed(effect.formulas, keep)
     weaker = len(literals) < len(effect.literals) or formulas != effect.formulas
-    return dataclasses.replace(effect, literals=literals, formulas=formulas,
-                               add_effects=adds, del_effects=dels,
-                               free=effect.free or weaker)
+    return effect._replace(literals=literals, formulas=formulas, add_effects=adds,
+                           del_effects=dels, free=effect.free or weaker)
 
 
 def _relaxed(formulas: tuple[Formula, ...], keep: frozenset[str]) -> tuple[Formula, ...]:

@@ -40,6 +40,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
+from typing import NamedTuple
 
 from vbp_asp.solver.options import SolverOptions
 from vbp_asp.solver.outcome import SolveOutcome, Status
@@ -64,8 +65,7 @@ CHECK_SHARE = 0.5
 LAST_VIEW_SHARE = 0.2
 
 
-@dataclass(frozen=True)
-class Proof:
+class Proof(NamedTuple):
     """What the proof found: ``proven`` when ``cost`` (the incumbent's, or the
     cheaper ``plan``'s) is the task's optimum; ``plan`` is empty unless a cheaper
     plan was found; ``reason`` says how, or why the proof did not complete."""
