@@ -250,8 +250,17 @@ class Task:
         return any(t in self._object_types[obj] for t in types)
 
     def objects_of(self, types: tuple[str, ...]) -> tuple[str, ...]:
-        """All objects (sorted) of one of the given types."""
-        return tuple(sorted(o for o in self.objects if self.has_type(o, types)))
+        """All objects (sorted) of one of the given types, computed once per ``types``
+        (the invariant check asks for each term of each action it examines)."""
+        found = self._objects_by_types.get(types)
+        if found is None:
+            found = tuple(sorted(o for o in self.objects if self.has_type(o, types)))
+            self._objects_by_types[types] = found
+        return found
+
+    @cached_property
+    def _objects_by_types(self) -> dict[tuple[str, ...], tuple[str, ...]]:
+        return {}
 
     # -- predicates --------------------------------------------------------------
 
