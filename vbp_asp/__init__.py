@@ -18,11 +18,11 @@ the CLI's start-up) does not pay for loading clingo.
 
 Immutable records are ``typing.NamedTuple`` classes wherever equality by all
 their fields is what they need: a frozen dataclass compiles six methods when its
-module is imported (about 1.3 ms a class here), and with 75 of them that was half
-of the ``plan`` command's 0.18 s of imports (0.13 s since). Frozen dataclasses
-remain where a field is left out of equality, a default needs a factory, a
-field is named like a tuple method (``index``), or two record types of the same
-shape could meet in one set (the formula nodes, atoms and ground actions).
+module is imported (about 1.5 ms a class here, a NamedTuple's class 0.3 ms; the
+``plan`` command's imports take 0.13 s). Dataclasses remain for the options, the
+mutable records, and where a field is left out of equality, a default needs a
+factory, a field is named like a tuple method (``index``), or two record types of
+the same shape could meet in one set (the formula nodes, atoms, ground actions).
 """
 
 from __future__ import annotations
