@@ -24,7 +24,6 @@ optimal cost, because horizon h holds every plan of at most h steps.
 
 from __future__ import annotations
 
-
 from clingo import Symbol
 
 from vbp_asp.asp.compiler import CompiledTask, compile_task

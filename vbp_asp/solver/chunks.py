@@ -96,7 +96,7 @@ class Chunks:
 
 
 def solve_chunk(session: HorizonSession, prepared: Prepared, budget: int, first: int,
-           last: int) -> tuple[tuple[GroundAction, ...] | None, int, bool]:
+                last: int) -> tuple[tuple[GroundAction, ...] | None, int, bool]:
     """The first plan of the session's chunk at horizons ``first`` .. ``last``,
     the conflicts spent, and whether every horizon was refuted; no plan where a
     horizon is left open by the budget or the time, or none has one."""
@@ -115,7 +115,7 @@ def solve_chunk(session: HorizonSession, prepared: Prepared, budget: int, first:
 
 
 def chunk_task(task: Task, ground: GroundTask, static: frozenset[Atom], state: set[int],
-                wanted: list[int], avoid: Iterable[int]) -> Task:
+               wanted: list[int], avoid: Iterable[int]) -> Task:
     """The chunk as a task of its own (for the action elimination): the ``static``
     atoms and ``state`` initially, ``wanted`` true and ``avoid`` false at the end."""
     fluents = ground.fluents
@@ -126,7 +126,7 @@ def chunk_task(task: Task, ground: GroundTask, static: frozenset[Atom], state: s
 
 
 def state_after(ground: GroundTask, index: dict[GroundAction, int], state: set[int],
-           steps: Iterable[GroundAction]) -> set[int]:
+                steps: Iterable[GroundAction]) -> set[int]:
     """The state ``steps`` (candidates of ``ground``, a valid sequence) lead to."""
     for step in steps:
         i = index[step]
