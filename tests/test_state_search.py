@@ -10,6 +10,7 @@ from vbp_asp.search.alternatives import optimal_actions
 from vbp_asp.search.astar import astar
 from vbp_asp.search.lmcut import lmcut_of
 from vbp_asp.search.problem import SearchProblem, SearchResult, SearchStatus
+from vbp_asp.search.pruning import bit_set, members
 from vbp_asp.search.prover import SYNC_STATES, BackgroundSearch, StateSpaceProver
 from vbp_asp.task.ground import GroundTask
 from vbp_asp.task.model import Atom, GroundAction
@@ -247,3 +248,16 @@ def test_the_prover_works_inside_a_daemonic_pool_worker() -> None:
                                           multiprocessing.get_all_start_methods() else "spawn")
     with context.Pool(1) as pool:
         assert pool.apply(_cost_in_a_worker, (15,)) == 2 ** 15 - 1
+
+
+def test_members_and_bit_set_are_inverse_on_sparse_and_dense_masks() -> None:
+    rng = random.Random(5)
+    for _ in range(300):
+        width = rng.randrange(1, 3000)
+        share = rng.choice((0.001, 0.05, 0.5, 0.95))  # both of members' readings
+        indices = sorted(i for i in range(width) if rng.random() < share)
+        mask = bit_set(indices)
+        assert members(mask) == indices
+        assert mask == sum(1 << i for i in indices)
+    assert members(0) == [] and members(1) == [0] and members(1 << 4000) == [4000]
+

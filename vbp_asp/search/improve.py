@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import heapq
 import time
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Sequence
 
 from vbp_asp.search.best_first import Halt, Step, best_first
 from vbp_asp.search.problem import SearchProblem
@@ -34,7 +34,7 @@ from vbp_asp.task.model import GroundAction
 
 #: Weight of h_FF in f = g + WEIGHT * h.
 WEIGHT = 2
-#: States whose h_FF is computed at most (0.13 ms each on the kitchen catalog's views).
+#: States whose h_FF is computed at most (0.11 ms each on the kitchen catalog's views).
 MAX_EVALUATIONS = 500
 #: The search's work at most, counted as evaluations times the actions each one
 #: relaxes: MAX_EVALUATIONS up to 1 000 allowed actions, fewer above, where each
@@ -157,24 +157,21 @@ class RelaxedPlanHeuristic:
                     reached[fluent], supporter[fluent] = value, local
                     push(queue, (value, fluent))
         done = bytearray(self._size)
-
-        def settled() -> Iterator[tuple[int, int]]:
-            """The fluents in the order of their final h_add value: the state's first,
-            lowest first, as the queue would give them (at 0, below anything an action
-            reaches), then the queue's."""
-            for fluent in start:
-                yield 0, fluent
-            while queue:
+        # The fluents in the order of their final h_add value: the state's first,
+        # lowest first (at 0, below anything an action reaches), then the queue's.
+        pending = start[::-1]
+        while pending or queue:
+            if pending:
+                value, fluent = 0, pending.pop()
+            else:
                 value, fluent = pop(queue)
-                if not done[fluent] and value <= reached[fluent]:
-                    yield value, fluent
-
-        for value, fluent in settled():
+                if done[fluent] or value > reached[fluent]:
+                    continue
             done[fluent] = 1
             for local in by_pre[fluent]:
                 summed[local] += value
                 missing[local] -= 1
-                if missing[local] == 0:
+                if not missing[local]:
                     reached_by = summed[local] + cost[local] + 1
                     for added in add[local]:
                         if reached_by < reached[added]:

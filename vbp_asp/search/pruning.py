@@ -8,6 +8,7 @@ of a ground task (:class:`vbp_asp.search.problem.SearchProblem`).
 
 from __future__ import annotations
 
+from itertools import compress
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -57,14 +58,29 @@ def bit_set(indices: list[int]) -> int:
     return int.from_bytes(buffer, "little")
 
 
+#: Turns the digits of ``bin(mask)`` into bytes 0 and 1 for ``itertools.compress``.
+_DIGITS = bytes.maketrans(b"01", b"\0\1")
+#: A mask with at least one set bit per this many positions is read through its
+#: binary digits; a sparser one bit by bit.
+_DENSE = 8
+
+
 def members(mask: int) -> list[int]:
-    """The indices of the set bits of ``mask``, lowest first."""
-    found = []
-    while mask:
-        low = mask & -mask
-        found.append(low.bit_length() - 1)
-        mask ^= low
-    return found
+    """The indices of the set bits of ``mask``, lowest first.
+
+    Each step of the bit-by-bit loop copies the whole integer, so a dense mask
+    (a state: the kitchen's hold half their ~200 fluents) is read through its
+    binary digits instead, in C (the kitchen catalog's 150 000 calls, SSS and
+    OSO: 117 ms, against 184 ms bit by bit)."""
+    if mask.bit_count() * _DENSE < mask.bit_length():
+        found = []
+        while mask:
+            low = mask & -mask
+            found.append(low.bit_length() - 1)
+            mask ^= low
+        return found
+    digits = bin(mask)[:1:-1].encode().translate(_DIGITS)
+    return list(compress(range(len(digits)), digits))
 
 
 class StubbornSets:
