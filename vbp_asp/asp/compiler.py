@@ -49,11 +49,11 @@ import dataclasses
 from collections.abc import Iterable, Mapping
 from typing import NamedTuple
 
-from clingo import Function, Number, String, Symbol
+from clingo import Function, Number, Symbol
 
 from vbp_asp.asp.adl_rules import axiom_rules, effect_rules, referenced_types
 from vbp_asp.asp.projection import projected_rules, projection
-from vbp_asp.asp.symbols import action_symbol, fluent_symbol
+from vbp_asp.asp.symbols import action_symbol, fluent_fact, fluent_symbol, type_fact
 from vbp_asp.asp.terms import (
     arg, condition_body, either_type_name, fluent, may_unify, quote, term, type_atom,
     variable_names)
@@ -132,22 +132,20 @@ def _facts(task: Task, fluents: frozenset[str],
     facts: list[Symbol] = []
     for obj in sorted(task.objects):
         for type_name in sorted(task.types_of(obj)):
-            facts.append(Function("type", [String(type_name), String(obj)]))
+            facts.append(type_fact(type_name, obj))
     for types in sorted(either_lists):
-        aux = String(either_type_name(types))
+        aux = either_type_name(types)
         for obj in task.objects_of(types):
-            facts.append(Function("type", [aux, String(obj)]))
+            facts.append(type_fact(aux, obj))
     for atom in sorted(task.init):
-        kind = "init" if atom.predicate in fluents else "static"
-        facts.append(Function(kind, [fluent_symbol(atom)]))
+        facts.append(fluent_fact("init" if atom.predicate in fluents else "static", atom))
     for atom, value in sorted(task.function_values.items()):
         if atom.predicate != "total-cost":
             facts.append(Function("fvalue", [fluent_symbol(atom), Number(value)]))
     false_goals: list[Literal] = []
     for literal in task.goal:
         if literal.atom.predicate in fluents:
-            kind = "goal" if literal.positive else "ngoal"
-            facts.append(Function(kind, [fluent_symbol(literal.atom)]))
+            facts.append(fluent_fact("goal" if literal.positive else "ngoal", literal.atom))
         elif (literal.atom in task.init) != literal.positive:
             false_goals.append(literal)
     return facts, false_goals

@@ -8,14 +8,37 @@ translate in both directions; nothing above ``asp/`` handles a symbol.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 from clingo import Function, String, Symbol
 
 from vbp_asp.task.model import Atom, GroundAction
 
 
+#: Distinct atoms whose symbols are kept: a symbol costs ~10 µs to build through
+#: clingo's C API, and each view of a goal names the same fluents again (the
+#: compiled facts, the ground task read back): 18 600 calls over the kitchen
+#: catalog's 45 views (SSS), 4 % of its time in process, of which most repeat.
+#: clingo keeps every symbol for the process's life anyway.
+_KEPT_SYMBOLS = 1 << 16
+
+
+@lru_cache(maxsize=_KEPT_SYMBOLS)
 def fluent_symbol(atom: Atom) -> Symbol:
     """``(p a b)`` -> ``f("p","a","b")``."""
     return Function("f", [String(atom.predicate), *(String(a) for a in atom.args)])
+
+
+@lru_cache(maxsize=_KEPT_SYMBOLS)
+def fluent_fact(kind: str, atom: Atom) -> Symbol:
+    """``kind(f("p","a","b"))``, e.g. ``init(...)``: a fact about one fluent."""
+    return Function(kind, [fluent_symbol(atom)])
+
+
+@lru_cache(maxsize=_KEPT_SYMBOLS)
+def type_fact(type_name: str, obj: str) -> Symbol:
+    """``type("t","o")``: object ``o`` is of type ``t``."""
+    return Function("type", [String(type_name), String(obj)])
 
 
 def atom_of(fluent: Symbol) -> Atom:
