@@ -56,7 +56,7 @@ def _add_solver_options(cmd: argparse.ArgumentParser, default_modes: str) -> Non
     cmd.add_argument("--seed", type=int, default=DEFAULTS.seed,
                      help=f"clingo's random seed (default {DEFAULTS.seed})")
     cmd.add_argument("--state-limit", type=_non_negative_int, default=DEFAULTS.state_limit,
-                     help="states mode O's exhaustive search may visit, ~350 bytes each "
+                     help="states mode O's exhaustive search may visit, ~300 bytes each "
                           f"(default {DEFAULTS.state_limit}; 0: clingo's horizon proof only)")
     cmd.add_argument("--pins", choices=PINS, default=PlanOptions.pins,
                      help="what MODIFY pins of a view's plan: its steps (plan, Algorithm 1), "

@@ -28,7 +28,7 @@ pairs, such as :func:`vbp_asp.search.fewest_objects.fewest_objects`'s objects,
 puts what it gathers into bits above the task's fluents, added by its actions
 and never deleted.
 
-The loop is the hot path of mode O's prover (up to 1 500 000 states in a
+The loop is the hot path of mode O's prover (up to 3 000 000 states in a
 child process), so the step, the duplicate test and the label are written out
 in it, and the hooks are called once per expansion (``candidates``) and once
 per new or cheaper successor (``priority``), never per candidate action.

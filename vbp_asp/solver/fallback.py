@@ -1,12 +1,15 @@
 """Mode O under a time limit, with mode S as the fallback (:func:`solve_o_then_s`).
 
 Which engine runs first: mode O (:mod:`vbp_asp.solver.optimal`), with three
-quarters of the time. Mode S (:mod:`vbp_asp.solver.satisficing`) takes over
-only when O ends without a plan because its time ran out and more than
-:data:`DEADLINE_SLACK` seconds are left: S gets the rest, on the same compiled
-task (a Control of its own, the analysis not repeated), so that a view whose
-proof is too hard still gets a plan; the outcome then says that optimality was
-not proven. O stopped by the horizon cap is final: S would stop there too.
+quarters of the time to find a plan. Mode S (:mod:`vbp_asp.solver.satisficing`)
+takes over only when O ends without a plan because its time ran out and more
+than :data:`DEADLINE_SLACK` seconds are left: S gets the rest, on the same
+compiled task (a Control of its own, the analysis not repeated), so that a view
+whose proof is too hard still gets a plan; the outcome then says that
+optimality was not proven. O stopped by the horizon cap is final: S would stop
+there too. Where O has a plan and no later view needs the time (the last view,
+a single view), its proof goes on to the limit: the state-space search proves
+IPC rovers-12, elevators-13 and logistics-11 at 19-27 s of 30.
 
 Not S first: that costs every O view an extra grounding and search (0.1-0.3 s
 on the kitchen views), also where O finishes at once.
@@ -37,8 +40,12 @@ def solve_o_then_s(task: Task, pins: Pins | None, nogoods: Nogoods, options: Sol
                    on_event: EventCallback | None) -> SolveOutcome:
     """Mode O, then (see the module docstring) mode S; ``options.timeout`` is set."""
     clock = Clock(options.timeout)
-    outcome, compiled = _mode_o(task, pins, nogoods, options,
-                                Clock(O_SHARE * (clock.remaining() or 0.0)), on_event)
+    share = O_SHARE * (clock.remaining() or 0.0)
+    if options.refined_later:  # a later view needs the rest of the time
+        outcome, compiled = _mode_o(task, pins, nogoods, options, Clock(share), on_event)
+    else:  # a first plan within the share, its proof to the limit
+        outcome, compiled = _mode_o(task, pins, nogoods,
+                                    replace(options, o_first_plan_seconds=share), clock, on_event)
     if compiled is None or outcome.status is not Status.TIMEOUT \
             or (clock.remaining() or 0.0) <= DEADLINE_SLACK \
             or outcome.stopped is Stop.HORIZON_CAP:

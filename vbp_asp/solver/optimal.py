@@ -123,7 +123,11 @@ class _Search:
     def __init__(self, prepared: Prepared, lower: int, prover: StateSpaceProver) -> None:
         self.prepared = prepared
         self.task, self.ground = prepared.task, prepared.ground
-        self.clock, self.options, self.emit = prepared.clock, prepared.options, prepared.emit
+        self.options, self.emit = prepared.options, prepared.emit
+        # Until the first plan, the time to find one (o_first_plan_seconds); then the call's.
+        first = self.options.o_first_plan_seconds
+        self.clock = prepared.clock if first is None else Clock(
+            max(0.0, first - prepared.clock.elapsed()))
         self.prover = prover
         self.space_taken = False  # the prover's result has been acted on
         prepared.session.stop_when = self._space_news
@@ -149,6 +153,8 @@ class _Search:
         self.low = min(first, self.options.max_horizon)  # smallest horizon not refuted
         self.slice = self.options.o_slice_conflicts
         while True:
+            if self.best is not None:
+                self.clock = self.prepared.clock
             outcome = self._space_outcome()
             if outcome is not None:
                 return outcome

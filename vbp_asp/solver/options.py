@@ -38,12 +38,19 @@ class SolverOptions:
     - ``o_proof_budget``: seconds mode O may spend after it has a plan to prove
       that plan optimal (None: until ``timeout``); when it runs out the best
       plan is returned as ``solved`` with the bound actually proven.
+    - ``o_first_plan_seconds``: mode O ends without a plan once this many seconds
+      of the call have passed and no engine has found one (None: ``timeout``
+      alone); with a plan it goes on to ``timeout``. The fallback to mode S sets
+      it for a view no later view refines (:mod:`vbp_asp.solver.fallback`).
     - ``zero_cost_slack``: with zero-cost actions (no step bound follows from the
       costs) mode O stops after this many consecutive horizons without a
       cheaper plan, unless the LM-cut bound proves the plan optimal first.
     - ``state_limit``: most states the exhaustive state-space search of mode O
-      (:mod:`vbp_asp.search.prover`) may generate, about 350 bytes each, in a
-      child process (0: no state-space search at all, in mode S neither).
+      (:mod:`vbp_asp.search.prover`) may generate, about 300 bytes each (0.9 GB
+      at the default), in a child process (0: no state-space search at all, in
+      mode S neither). At ~100 000 states a second here, the default is what
+      the search can use in a 30 s run: IPC rovers-12, elevators-13 and
+      logistics-11 are proven at 2.0-2.6 million.
     - ``pin_alternatives``: also report the actions of the other plans within
       the cost found (``SolveOutcome.alternatives``: clingo's union of plans,
       :func:`vbp_asp.solver.finish._alternatives`); the planner sets it where
@@ -71,8 +78,9 @@ class SolverOptions:
     s_first_conflicts: int = 0
     o_slice_conflicts: int = 2_500
     o_proof_budget: float | None = None
+    o_first_plan_seconds: float | None = None
     zero_cost_slack: int = 10
-    state_limit: int = 1_500_000
+    state_limit: int = 3_000_000
     pin_alternatives: bool = False
     refined_later: bool = False
     goal_analysis: bool = False
