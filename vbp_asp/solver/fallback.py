@@ -9,7 +9,7 @@ whose proof is too hard still gets a plan; the outcome then says that
 optimality was not proven. O stopped by the horizon cap is final: S would stop
 there too. Where O has a plan and no later view needs the time (the last view,
 a single view), its proof goes on to the limit: the state-space search proves
-IPC rovers-12, elevators-13 and logistics-11 at 19-27 s of 30.
+IPC rovers-12, elevators-13 and logistics-11 at 18-24 s of 30.
 
 Not S first: that costs every O view an extra grounding and search (0.1-0.3 s
 on the kitchen views), also where O finishes at once.
