@@ -41,11 +41,11 @@ def solve_o_then_s(task: Task, pins: Pins | None, nogoods: Nogoods, options: Sol
     """Mode O, then (see the module docstring) mode S; ``options.timeout`` is set."""
     clock = Clock(options.timeout)
     share = O_SHARE * (clock.remaining() or 0.0)
-    if options.refined_later:  # a later view needs the rest of the time
-        outcome, compiled = _mode_o(task, pins, nogoods, options, Clock(share), on_event)
-    else:  # a first plan within the share, its proof to the limit
-        outcome, compiled = _mode_o(task, pins, nogoods,
-                                    replace(options, o_first_plan_seconds=share), clock, on_event)
+    # A later view needs the rest of the time; else a first plan within the share,
+    # its proof to the limit.
+    o_options, o_clock = (options, Clock(share)) if options.refined_later else (
+        replace(options, o_first_plan_seconds=share), clock)
+    outcome, compiled = _mode_o(task, pins, nogoods, o_options, o_clock, on_event)
     if compiled is None or outcome.status is not Status.TIMEOUT \
             or (clock.remaining() or 0.0) <= DEADLINE_SLACK \
             or outcome.stopped is Stop.HORIZON_CAP:
